@@ -1,0 +1,8 @@
+// The liquid volume ledger of the run (see volumeLedger.H); its settings are
+// the optional volumeLedger sub-dictionary of system/controlDict.
+volumeLedger ledger
+(
+    alpha1,
+    0,
+    runTime.controlDict().subOrEmptyDict("volumeLedger")
+);

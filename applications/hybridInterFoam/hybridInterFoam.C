@@ -1,0 +1,202 @@
+/*---------------------------------------------------------------------------*\
+  hybridInterFoam: a VOF solver that hands under-resolved liquid to SPH
+  particles. Part of the hybridInterFoam project, built on OpenFOAM v1912.
+-------------------------------------------------------------------------------
+Application
+    hybridInterFoam
+
+Group
+    grpMultiphaseSolvers
+
+Description
+    Solver for two incompressible, isothermal immiscible fluids with a VOF
+    free surface (MULES, PIMPLE, p_rgh), in which liquid that the grid
+    cannot resolve is handed to SPH particles and returned when they fall
+    back into the liquid.
+
+    The grid algorithm is interFoam's of OpenFOAM v1912: its createFields.H,
+    UEqn.H, pEqn.H and the VoF alpha equation are taken from the dev kit by
+    include path (see Make/options) and only the files where the hybrid
+    differs live here.  With no particle cloud the results are those of
+    interFoam.
+
+    Every time step closes a volume ledger (liquid in cells and particles,
+    inflow and outflow through the boundary, drift since the start), written
+    to postProcessing/volumeLedger/<startTime>/volumeLedger.dat.
+
+Usage
+    \verbatim
+    blockMesh && hybridInterFoam
+    decomposePar && mpirun -np 2 hybridInterFoam -parallel
+    \endverbatim
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "dynamicFvMesh.H"
+#include "CMULES.H"
+#include "EulerDdtScheme.H"
+#include "localEulerDdtScheme.H"
+#include "CrankNicolsonDdtScheme.H"
+#include "subCycle.H"
+#include "immiscibleIncompressibleTwoPhaseMixture.H"
+#include "turbulentTransportModel.H"
+#include "pimpleControl.H"
+#include "fvOptions.H"
+#include "CorrectPhi.H"
+#include "fvcSmooth.H"
+#include "volumeLedger.H"
+#include "solverTimers.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Solver for two incompressible, isothermal immiscible fluids"
+        " using VOF phase-fraction based interface capturing, with SPH"
+        " particles for the liquid the grid cannot resolve."
+    );
+
+    #include "postProcess.H"
+
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createDynamicFvMesh.H"
+    #include "initContinuityErrs.H"
+    #include "createDyMControls.H"
+    #include "createFields.H"
+    #include "createAlphaFluxes.H"
+    #include "initCorrectPhi.H"
+    #include "createUfIfPresent.H"
+    #include "createVolumeLedger.H"
+
+    turbulence->validate();
+
+    if (!LTS)
+    {
+        #include "CourantNo.H"
+        #include "setInitialDeltaT.H"
+    }
+
+    solverTimers timers(runTime);
+
+    // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+    Info<< "\nStarting time loop\n" << endl;
+
+    while (true)
+    {
+        // Function objects run inside Time::run()
+        timers.start(solverTimers::FUNCTIONS);
+        if (!runTime.run())
+        {
+            break;
+        }
+        timers.start(solverTimers::GRID);
+
+        #include "readDyMControls.H"
+
+        if (LTS)
+        {
+            #include "setRDeltaT.H"
+        }
+        else
+        {
+            #include "CourantNo.H"
+            #include "alphaCourantNo.H"
+            #include "setDeltaT.H"
+        }
+
+        ++runTime;
+
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        // --- Pressure-velocity PIMPLE corrector loop
+        while (pimple.loop())
+        {
+            if (pimple.firstIter() || moveMeshOuterCorrectors)
+            {
+                mesh.update();
+
+                if (mesh.changing())
+                {
+                    // No previous-step compression flux on a new topology
+                    if (mesh.topoChanging())
+                    {
+                        talphaPhi1Corr0.clear();
+                    }
+
+                    gh = (g & mesh.C()) - ghRef;
+                    ghf = (g & mesh.Cf()) - ghRef;
+
+                    MRF.update();
+
+                    if (correctPhi)
+                    {
+                        // Absolute flux from the mapped surface velocity
+                        phi = mesh.Sf() & Uf();
+
+                        #include "correctPhi.H"
+
+                        // Flux relative to the mesh motion
+                        fvc::makeRelative(phi, U);
+
+                        mixture.correct();
+                    }
+
+                    if (checkMeshCourantNo)
+                    {
+                        #include "meshCourantNo.H"
+                    }
+                }
+            }
+
+            #include "alphaControls.H"
+            #include "alphaEqnSubCycle.H"
+
+            ledger.recordBoundaryFlux(rhoPhi, phi, rho1, rho2);
+
+            mixture.correct();
+
+            if (pimple.frozenFlow())
+            {
+                continue;
+            }
+
+            #include "UEqn.H"
+
+            // --- Pressure corrector loop
+            while (pimple.correct())
+            {
+                #include "pEqn.H"
+            }
+
+            if (pimple.turbCorr())
+            {
+                turbulence->correct();
+            }
+        }
+
+        ledger.update(0, 0);
+
+        timers.start(solverTimers::IO);
+        runTime.write();
+        timers.stop();
+
+        runTime.printExecutionTime(Info);
+        timers.progress();
+    }
+    timers.stop();
+
+    ledger.report();
+    timers.report();
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //
