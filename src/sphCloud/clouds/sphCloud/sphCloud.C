@@ -1,0 +1,253 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, built on OpenFOAM v1912.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+\*---------------------------------------------------------------------------*/
+
+#include "sphCloud.H"
+#include "PstreamReduceOps.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::word Foam::sphCloud::defaultName("sphCloud");
+
+const Foam::word Foam::sphCloud::propertiesName("sphCloudProperties");
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::IOobject Foam::sphCloud::propertiesIO(const fvMesh& mesh)
+{
+    return IOobject
+    (
+        propertiesName,
+        mesh.time().constant(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+}
+
+
+void Foam::sphCloud::readProperties()
+{
+    checkKeywords
+    (
+        dict_,
+        wordList({"active", "solution", "constantProperties", "subModels"})
+    );
+
+    active_ = dict_.getOrDefault<Switch>("active", true);
+
+    if (!active_)
+    {
+        return;
+    }
+
+    solution_ = dict_.subDict("solution");
+    constantProperties_ = dict_.subDict("constantProperties");
+    subModels_ = dict_.subDict("subModels");
+
+    // Look up in the sub-dictionaries of dict_ so that errors name the file
+    const dictionary& solDict = dict_.subDict("solution");
+    const dictionary& cpDict = dict_.subDict("constantProperties");
+
+    rho0_ = cpDict.get<scalar>("rho0");
+    if (rho0_ <= 0)
+    {
+        FatalIOErrorInFunction(cpDict)
+            << "Entry 'rho0' must be positive, found " << rho0_
+            << exit(FatalIOError);
+    }
+
+    restitution_ = solDict.get<scalar>("restitution");
+    if (restitution_ < 0 || restitution_ > 1)
+    {
+        FatalIOErrorInFunction(solDict)
+            << "Entry 'restitution' must lie in [0, 1], found "
+            << restitution_ << exit(FatalIOError);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::sphCloud::sphCloud
+(
+    const fvMesh& mesh,
+    const word& cloudName,
+    const bool readFields
+)
+:
+    Cloud<sphParcel>(mesh, cloudName, false),
+    mesh_(mesh),
+    dict_(propertiesIO(mesh)),
+    active_(true),
+    solution_(),
+    constantProperties_(),
+    subModels_(),
+    rho0_(0),
+    restitution_(0),
+    outflowVolume_(0),
+    nOutflow_(0)
+{
+    readProperties();
+
+    if (readFields)
+    {
+        sphParcel::readFields(*this);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
+
+bool Foam::sphCloud::propertiesExist(const fvMesh& mesh)
+{
+    IOobject io(propertiesIO(mesh));
+    io.readOpt() = IOobject::READ_IF_PRESENT;
+    return io.typeHeaderOk<IOdictionary>(true);
+}
+
+
+void Foam::sphCloud::checkKeywords
+(
+    const dictionary& dict,
+    const wordList& valid
+)
+{
+    for (const entry& e : dict)
+    {
+        if (!valid.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown entry '" << e.keyword() << "' in "
+                << dict.name() << nl
+                << "Valid entries: " << flatOutput(valid)
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::sphCloud::nParticles() const
+{
+    return returnReduce(this->size(), sumOp<label>());
+}
+
+
+Foam::scalar Foam::sphCloud::totalVolume() const
+{
+    scalar v = 0;
+    for (const sphParcel& p : *this)
+    {
+        v += p.volume();
+    }
+    return returnReduce(v, sumOp<scalar>());
+}
+
+
+void Foam::sphCloud::addParticles(IDLList<sphParcel>& particles)
+{
+    while (particles.size())
+    {
+        addParticle(particles.removeHead());
+    }
+}
+
+
+void Foam::sphCloud::addParticles(PtrList<sphParcel>& particles)
+{
+    forAll(particles, i)
+    {
+        if (particles.set(i))
+        {
+            addParticle(particles.set(i, nullptr).ptr());
+        }
+    }
+    particles.clear();
+}
+
+
+Foam::scalar Foam::sphCloud::removeParticles(const UList<bool>& remove)
+{
+    if (remove.size() != this->size())
+    {
+        FatalErrorInFunction
+            << "Cloud " << name() << " has " << this->size()
+            << " particles, given " << remove.size() << " flags"
+            << exit(FatalError);
+    }
+
+    scalar v = 0;
+    label i = 0;
+
+    // Deleting the current element is safe: the iterator has moved on
+    for (auto iter = this->begin(); iter != this->end(); )
+    {
+        sphParcel& p = *iter;
+        ++iter;
+
+        if (remove[i++])
+        {
+            v += p.volume();
+            deleteParticle(p);
+        }
+    }
+
+    return v;
+}
+
+
+Foam::scalar Foam::sphCloud::moveParticles(const scalar dt)
+{
+    if (!active_)
+    {
+        return 0;
+    }
+
+    sphParcel::trackingData td(*this, restitution_);
+
+    Cloud<sphParcel>::move(*this, td, dt);
+
+    const scalar vOut = returnReduce(td.outflowVolume(), sumOp<scalar>());
+    const label nOut = returnReduce(td.nOutflow(), sumOp<label>());
+
+    outflowVolume_ += vOut;
+    nOutflow_ += nOut;
+
+    return vOut;
+}
+
+
+void Foam::sphCloud::info() const
+{
+    if (!active_)
+    {
+        Info<< "Cloud " << name() << ": inactive" << endl;
+        return;
+    }
+
+    Info<< "Cloud " << name() << nl
+        << "    particles       " << nParticles() << nl
+        << "    volume          " << totalVolume() << nl
+        << "    outflow volume  " << outflowVolume_
+        << " (" << nOutflow_ << " particles)" << endl;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,300 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, built on OpenFOAM v1912.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+Class
+    Foam::sphCloud
+
+Description
+    The cloud of SPH liquid particles (sphParcel) on a fvMesh, configured by
+    constant/sphCloudProperties.
+
+    The cloud reads and writes its particles under
+    \<time\>/lagrangian/\<name\>/ (see sphParcel), moves them through the
+    mesh by their velocity with OpenFOAM's Cloud::move (processor transfer
+    included), and keeps the parallel-reduced bookkeeping the solver needs
+    for volume conservation: number of particles, total particle volume and
+    the cumulative volume that left through open patches.  The SPH dynamics
+    (kernels, neighbour search, forces) live in other classes that act on
+    the particles between moves.
+
+    With \c active false nothing is evolved: the entry points return at once
+    and only the (possibly empty) particle list read at start is kept.
+    A missing constant/sphCloudProperties means "no cloud"; test it with
+    sphCloud::propertiesExist before constructing.
+
+    Dictionary errors are FatalIOError naming the file and the entry; the
+    top level accepts only the keywords listed below, so a misspelt optional
+    keyword is an error rather than silently defaulted.
+
+Usage
+    constant/sphCloudProperties:
+    \verbatim
+    active          true;
+
+    solution
+    {
+        restitution     0.5;   // wall-normal coefficient of restitution
+    }
+
+    constantProperties
+    {
+        rho0            1000;  // particle (liquid) density [kg/m^3]
+    }
+
+    subModels
+    {
+        seedingModel    underResolvedCell;
+        underResolvedCellCoeffs
+        {
+            gamma           0.5;
+            particleVolume  1e-9;
+        }
+    }
+    \endverbatim
+
+    \table
+        Property     | Description                        | Required | Default
+        active       | evolve the cloud                   | no       | true
+        solution     | solution controls                  | if active |
+        restitution  | wall restitution in [0, 1] (solution) | if active |
+        constantProperties | particle properties          | if active |
+        rho0         | density [kg/m^3] (constantProperties) | if active |
+        subModels    | sub-model selections               | if active |
+    \endtable
+
+    Solver side:
+    \verbatim
+    autoPtr<sphCloud> cloudPtr;
+    if (sphCloud::propertiesExist(mesh))
+    {
+        cloudPtr.reset(new sphCloud(mesh));
+    }
+    ...
+    const scalar vOut = cloudPtr->moveParticles(runTime.deltaTValue());
+    \endverbatim
+
+SourceFiles
+    sphCloud.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphCloud_H
+#define sphCloud_H
+
+#include "Cloud.H"
+#include "sphParcel.H"
+#include "fvMesh.H"
+#include "IOdictionary.H"
+#include "Switch.H"
+#include "wordList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class sphCloud Declaration
+\*---------------------------------------------------------------------------*/
+
+class sphCloud
+:
+    public Cloud<sphParcel>
+{
+    // Private Data
+
+        //- Reference to the mesh
+        const fvMesh& mesh_;
+
+        //- The cloud's dictionary (constant/sphCloudProperties)
+        IOdictionary dict_;
+
+        //- Evolve the cloud
+        Switch active_;
+
+        //- Solution controls (empty if inactive)
+        dictionary solution_;
+
+        //- Constant particle properties (empty if inactive)
+        dictionary constantProperties_;
+
+        //- Sub-model selections (empty if inactive)
+        dictionary subModels_;
+
+        //- Particle density [kg/m^3]
+        scalar rho0_;
+
+        //- Wall restitution coefficient
+        scalar restitution_;
+
+        //- Cumulative volume left through open patches, all processors
+        scalar outflowVolume_;
+
+        //- Cumulative number of particles left through open patches
+        label nOutflow_;
+
+
+    // Private Member Functions
+
+        //- Read the properties dictionary (MUST_READ)
+        static IOobject propertiesIO(const fvMesh& mesh);
+
+        //- Read and check the entries
+        void readProperties();
+
+
+public:
+
+    // Static Data
+
+        //- Default cloud name: "sphCloud"
+        static const word defaultName;
+
+        //- Name of the properties file: "sphCloudProperties"
+        static const word propertiesName;
+
+
+    // Constructors
+
+        //- Construct from mesh, reading constant/sphCloudProperties and the
+        //  particles of the current time if present
+        sphCloud
+        (
+            const fvMesh& mesh,
+            const word& cloudName = defaultName,
+            const bool readFields = true
+        );
+
+
+    //- Destructor
+    virtual ~sphCloud() = default;
+
+
+    // Static Member Functions
+
+        //- Whether constant/sphCloudProperties exists for this mesh
+        static bool propertiesExist(const fvMesh& mesh);
+
+        //- FatalIOError if dict has a keyword not in valid (names the file
+        //  and the keyword, lists the valid ones)
+        static void checkKeywords
+        (
+            const dictionary& dict,
+            const wordList& valid
+        );
+
+
+    // Member Functions
+
+        // Access
+
+            const fvMesh& mesh() const
+            {
+                return mesh_;
+            }
+
+            //- The whole properties dictionary
+            const IOdictionary& dict() const
+            {
+                return dict_;
+            }
+
+            bool active() const
+            {
+                return active_;
+            }
+
+            const dictionary& solution() const
+            {
+                return solution_;
+            }
+
+            const dictionary& constantProperties() const
+            {
+                return constantProperties_;
+            }
+
+            const dictionary& subModels() const
+            {
+                return subModels_;
+            }
+
+            scalar rho0() const
+            {
+                return rho0_;
+            }
+
+            scalar restitution() const
+            {
+                return restitution_;
+            }
+
+
+        // Bookkeeping (parallel-reduced)
+
+            //- Number of particles on all processors
+            label nParticles() const;
+
+            //- Total particle volume on all processors [m^3]
+            scalar totalVolume() const;
+
+            //- Cumulative volume that left through open patches [m^3]
+            scalar outflowVolume() const
+            {
+                return outflowVolume_;
+            }
+
+            //- Cumulative number of particles that left through open patches
+            label nOutflow() const
+            {
+                return nOutflow_;
+            }
+
+
+        // Edit
+
+            //- Take ownership of the particles of the list (emptied)
+            void addParticles(IDLList<sphParcel>& particles);
+
+            //- Take ownership of the particles (pointers released)
+            void addParticles(PtrList<sphParcel>& particles);
+
+            //- Remove the particles flagged true, flags in iteration order;
+            //  returns the removed volume on this processor [m^3]
+            scalar removeParticles(const UList<bool>& remove);
+
+
+        // Evolution
+
+            //- Move all particles by their velocity over dt through the
+            //  mesh (walls reflect, open patches remove, processor patches
+            //  transfer).  Returns the volume that left the domain in this
+            //  call, on all processors [m^3].  Does nothing if inactive.
+            scalar moveParticles(const scalar dt);
+
+            //- Print a one-line summary
+            void info() const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,185 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, built on OpenFOAM v1912.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+\*---------------------------------------------------------------------------*/
+
+#include "sphParcel.H"
+#include "Cloud.H"
+#include "wallPolyPatch.H"
+#include "wedgePolyPatch.H"
+#include "symmetryPolyPatch.H"
+#include "symmetryPlanePolyPatch.H"
+#include "transform.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTemplateTypeNameAndDebug(Cloud<sphParcel>, 0);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::sphParcel::trackingData::trackingData
+(
+    const Cloud<sphParcel>& cloud,
+    const scalar restitution
+)
+:
+    particle::trackingData(cloud),
+    restitution_(restitution),
+    outflowVolume_(0),
+    nOutflow_(0)
+{
+    if (restitution_ < 0 || restitution_ > 1)
+    {
+        FatalErrorInFunction
+            << "Coefficient of restitution " << restitution_
+            << " of cloud " << cloud.name() << " is not in [0, 1]"
+            << exit(FatalError);
+    }
+}
+
+
+Foam::sphParcel::sphParcel
+(
+    const polyMesh& mesh,
+    const vector& position,
+    const label celli
+)
+:
+    particle(mesh, position, celli),
+    U_(Zero),
+    volume_(0),
+    rho_(0),
+    age_(0),
+    liquidTime_(0),
+    originId_(-1),
+    airborne_(0)
+{}
+
+
+Foam::sphParcel::sphParcel
+(
+    const polyMesh& mesh,
+    const vector& position,
+    const label celli,
+    const vector& U,
+    const scalar volume,
+    const scalar rho,
+    const label originId
+)
+:
+    particle(mesh, position, celli),
+    U_(U),
+    volume_(volume),
+    rho_(rho),
+    age_(0),
+    liquidTime_(0),
+    originId_(originId),
+    airborne_(0)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::sphParcel::move
+(
+    Cloud<sphParcel>& cloud,
+    trackingData& td,
+    const scalar trackTime
+)
+{
+    td.switchProcessor = false;
+    td.keepParticle = true;
+
+    while (td.keepParticle && !td.switchProcessor && stepFraction() < 1)
+    {
+        const scalar f0 = stepFraction();
+        const scalar f = 1 - f0;
+
+        trackToAndHitFace(f*trackTime*U_, f, cloud, td);
+
+        age_ += (stepFraction() - f0)*trackTime;
+    }
+
+    return td.keepParticle;
+}
+
+
+bool Foam::sphParcel::hitPatch(Cloud<sphParcel>&, trackingData& td)
+{
+    const polyPatch& pp = mesh().boundaryMesh()[patch()];
+
+    const bool handledByParticle =
+        pp.coupled()
+     || isA<wallPolyPatch>(pp)
+     || isA<wedgePolyPatch>(pp)
+     || isA<symmetryPolyPatch>(pp)
+     || isA<symmetryPlanePolyPatch>(pp);
+
+    if (handledByParticle)
+    {
+        // Let Foam::particle dispatch to the hit*Patch functions
+        return false;
+    }
+
+    // Open patch (inlet, outlet, atmosphere): the liquid leaves the domain.
+    // An empty patch is only reached if the tracking leaves the plane of a
+    // 2-D case; the volume is then counted here rather than lost silently.
+    td.addOutflow(volume_);
+    td.keepParticle = false;
+
+    return true;
+}
+
+
+void Foam::sphParcel::hitProcessorPatch(Cloud<sphParcel>&, trackingData& td)
+{
+    td.switchProcessor = true;
+}
+
+
+void Foam::sphParcel::hitWallPatch(Cloud<sphParcel>&, trackingData& td)
+{
+    // Unit normal of the wall face, out of the domain
+    const vector nw = normal();
+
+    const scalar Un = U_ & nw;
+
+    // Only a particle moving into the wall is reflected; one already moving
+    // away (e.g. after an earlier reflection in the same step) is left alone
+    if (Un > 0)
+    {
+        U_ -= (1 + td.restitution())*Un*nw;
+    }
+}
+
+
+void Foam::sphParcel::transformProperties(const tensor& T)
+{
+    particle::transformProperties(T);
+    U_ = transform(T, U_);
+}
+
+
+void Foam::sphParcel::transformProperties(const vector& separation)
+{
+    particle::transformProperties(separation);
+}
+
+
+// ************************************************************************* //

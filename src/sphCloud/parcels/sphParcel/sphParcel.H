@@ -1,0 +1,379 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, built on OpenFOAM v1912.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+Class
+    Foam::sphParcel
+
+Description
+    A liquid SPH particle tracked through the finite-volume mesh, carrying
+    velocity, volume, density, age, a deterministic origin tag and the state
+    that the absorption step needs (airborne flag, time spent in liquid).
+
+    The particle is derived from Foam::particle, so positions are stored in
+    barycentric tet coordinates and Cloud<sphParcel>::move transfers it
+    across processor patches.  The fields are written by writeFields under
+    \<time\>/lagrangian/\<cloud\>/ with the names
+    \verbatim
+        positions   (Foam::particle)
+        U           velocity                    [m/s]
+        volume      liquid volume carried       [m^3]
+        rho         density                     [kg/m^3]
+        age         time since seeding          [s]
+        originId    deterministic tag of the seeding cell and time index
+        airborne    1 once the particle has been in gas (alpha < alphaAir)
+        liquidTime  time spent continuously in liquid since then   [s]
+    \endverbatim
+
+    move() tracks the particle by U over the time step without changing U
+    (the SPH accelerations are applied by the cloud between moves).
+    Walls reflect the normal velocity with the restitution coefficient of
+    the trackingData (no sticking); the particle stays inside the mesh since
+    the tracking stops on the wall face and continues with the reflected
+    velocity.  Non-wall, non-coupled, non-constraint patches (inlets,
+    outlets, open atmosphere) remove the particle and add its volume to the
+    outflow counter of the trackingData.
+
+Usage
+    \verbatim
+    sphParcel::trackingData td(cloud, 0.5);     // restitution coefficient
+    cloud.move(cloud, td, mesh.time().deltaTValue());
+    Info<< "left through open patches: " << td.outflowVolume() << endl;
+    \endverbatim
+
+SourceFiles
+    sphParcel.C
+    sphParcelIO.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphParcel_H
+#define sphParcel_H
+
+#include "particle.H"
+#include "IOstream.H"
+#include "autoPtr.H"
+#include "contiguous.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+// Forward declarations
+class sphParcel;
+Ostream& operator<<(Ostream&, const sphParcel&);
+
+/*---------------------------------------------------------------------------*\
+                          Class sphParcel Declaration
+\*---------------------------------------------------------------------------*/
+
+class sphParcel
+:
+    public particle
+{
+    // Private Data
+    //  (order matters: the block from U_ to airborne_ is read and written
+    //  as one contiguous chunk of sizeofFields bytes in binary streams)
+
+        //- Velocity [m/s]
+        vector U_;
+
+        //- Liquid volume carried [m^3]
+        scalar volume_;
+
+        //- Density [kg/m^3]
+        scalar rho_;
+
+        //- Time since seeding [s]
+        scalar age_;
+
+        //- Time spent in liquid since the particle was last airborne [s]
+        scalar liquidTime_;
+
+        //- Deterministic tag from the seeding cell and time index
+        label originId_;
+
+        //- 1 once the particle has been in gas, 0 before
+        label airborne_;
+
+
+public:
+
+    friend class Cloud<sphParcel>;
+
+
+    //- Tracking data: wall restitution and the outflow volume counter
+    class trackingData
+    :
+        public particle::trackingData
+    {
+        // Private Data
+
+            //- Coefficient of restitution for the wall-normal velocity
+            scalar restitution_;
+
+            //- Volume [m^3] of particles removed on open patches (local)
+            scalar outflowVolume_;
+
+            //- Number of particles removed on open patches (local)
+            label nOutflow_;
+
+
+    public:
+
+        // Constructors
+
+            //- Construct from the cloud and the restitution coefficient
+            trackingData
+            (
+                const Cloud<sphParcel>& cloud,
+                const scalar restitution
+            );
+
+
+        // Member Functions
+
+            //- Coefficient of restitution
+            scalar restitution() const
+            {
+                return restitution_;
+            }
+
+            //- Volume removed on open patches on this processor [m^3]
+            scalar outflowVolume() const
+            {
+                return outflowVolume_;
+            }
+
+            //- Number of particles removed on open patches on this processor
+            label nOutflow() const
+            {
+                return nOutflow_;
+            }
+
+            //- Count a particle of volume v leaving the domain
+            void addOutflow(const scalar v)
+            {
+                outflowVolume_ += v;
+                ++nOutflow_;
+            }
+    };
+
+
+    // Static Data Members
+
+        //- Size in bytes of the fields
+        static const std::size_t sizeofFields;
+
+        //- Names of the fields written besides positions
+        static const wordList fieldNames;
+
+
+    // Constructors
+
+        //- Construct from a position; finds the cell when celli = -1.
+        //  Fields are set to zero (volume, rho and age must be set after)
+        sphParcel
+        (
+            const polyMesh& mesh,
+            const vector& position,
+            const label celli = -1
+        );
+
+        //- Construct from a position and all the fields
+        sphParcel
+        (
+            const polyMesh& mesh,
+            const vector& position,
+            const label celli,
+            const vector& U,
+            const scalar volume,
+            const scalar rho,
+            const label originId
+        );
+
+        //- Construct from Istream (used by Cloud reading and by the
+        //  parallel transfer in Cloud::move)
+        sphParcel
+        (
+            const polyMesh& mesh,
+            Istream& is,
+            bool readFields = true,
+            bool newFormat = true
+        );
+
+        //- Construct and return a clone
+        virtual autoPtr<particle> clone() const
+        {
+            return autoPtr<particle>(new sphParcel(*this));
+        }
+
+        //- Factory class to read-construct particles (for parallel transfer)
+        class iNew
+        {
+            const polyMesh& mesh_;
+
+        public:
+
+            iNew(const polyMesh& mesh)
+            :
+                mesh_(mesh)
+            {}
+
+            autoPtr<sphParcel> operator()(Istream& is) const
+            {
+                return autoPtr<sphParcel>::New(mesh_, is, true);
+            }
+        };
+
+
+    // Member Functions
+
+        // Access
+
+            const vector& U() const
+            {
+                return U_;
+            }
+
+            vector& U()
+            {
+                return U_;
+            }
+
+            scalar volume() const
+            {
+                return volume_;
+            }
+
+            scalar& volume()
+            {
+                return volume_;
+            }
+
+            scalar rho() const
+            {
+                return rho_;
+            }
+
+            scalar& rho()
+            {
+                return rho_;
+            }
+
+            scalar age() const
+            {
+                return age_;
+            }
+
+            scalar& age()
+            {
+                return age_;
+            }
+
+            scalar liquidTime() const
+            {
+                return liquidTime_;
+            }
+
+            scalar& liquidTime()
+            {
+                return liquidTime_;
+            }
+
+            label originId() const
+            {
+                return originId_;
+            }
+
+            label& originId()
+            {
+                return originId_;
+            }
+
+            bool airborne() const
+            {
+                return airborne_ != 0;
+            }
+
+            //- Mark as airborne (or not)
+            void setAirborne(const bool b)
+            {
+                airborne_ = (b ? 1 : 0);
+            }
+
+
+        // Tracking
+
+            //- Track by U over trackTime; age is advanced by the time
+            //  actually tracked.  Returns false if the particle was removed.
+            bool move
+            (
+                Cloud<sphParcel>& cloud,
+                trackingData& td,
+                const scalar trackTime
+            );
+
+            //- Overridable patch hook: open (non-wall, non-coupled,
+            //  non-constraint) patches remove the particle and count its
+            //  volume as outflow.  Returns true when it handled the patch.
+            bool hitPatch(Cloud<sphParcel>& cloud, trackingData& td);
+
+            //- Processor patch: hand over to Cloud::move's transfer
+            void hitProcessorPatch(Cloud<sphParcel>& cloud, trackingData& td);
+
+            //- Wall: reflect the normal velocity with restitution
+            void hitWallPatch(Cloud<sphParcel>& cloud, trackingData& td);
+
+
+        // Transformations
+
+            //- Rotate the velocity across coupled patches
+            virtual void transformProperties(const tensor& T);
+
+            //- Translation: nothing beyond the position
+            virtual void transformProperties(const vector& separation);
+
+
+        // I-O
+
+            //- Read the fields of every particle of the cloud
+            static void readFields(Cloud<sphParcel>& c);
+
+            //- Write the fields of every particle of the cloud
+            static void writeFields(const Cloud<sphParcel>& c);
+
+
+    // Ostream Operator
+
+        friend Ostream& operator<<(Ostream&, const sphParcel&);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+//- Contiguous data for the parallel transfer
+template<> struct is_contiguous<sphParcel> : std::true_type {};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

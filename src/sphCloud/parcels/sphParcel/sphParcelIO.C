@@ -1,0 +1,234 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, built on OpenFOAM v1912.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+\*---------------------------------------------------------------------------*/
+
+#include "sphParcel.H"
+#include "Cloud.H"
+#include "IOstreams.H"
+#include "IOField.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const std::size_t Foam::sphParcel::sizeofFields
+(
+    // Bytes from U_ to the end of airborne_, the data block of this class:
+    // a vector, four scalars and two labels, declared in that order so that
+    // there is no padding between them
+    sizeof(vector) + 4*sizeof(scalar) + 2*sizeof(label)
+);
+
+
+const Foam::wordList Foam::sphParcel::fieldNames
+({
+    "U", "volume", "rho", "age", "liquidTime", "originId", "airborne"
+});
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::sphParcel::sphParcel
+(
+    const polyMesh& mesh,
+    Istream& is,
+    bool readFields,
+    bool newFormat
+)
+:
+    particle(mesh, is, readFields, newFormat),
+    U_(Zero),
+    volume_(0),
+    rho_(0),
+    age_(0),
+    liquidTime_(0),
+    originId_(-1),
+    airborne_(0)
+{
+    if (readFields)
+    {
+        if (is.format() == IOstream::ASCII)
+        {
+            is  >> U_ >> volume_ >> rho_ >> age_ >> liquidTime_
+                >> originId_ >> airborne_;
+        }
+        else if (!is.checkLabelSize<>() || !is.checkScalarSize<>())
+        {
+            // Non-native label or scalar size: read item by item
+            is.beginRawRead();
+
+            readRawScalar(is, U_.data(), vector::nComponents);
+            readRawScalar(is, &volume_);
+            readRawScalar(is, &rho_);
+            readRawScalar(is, &age_);
+            readRawScalar(is, &liquidTime_);
+            readRawLabel(is, &originId_);
+            readRawLabel(is, &airborne_);
+
+            is.endRawRead();
+        }
+        else
+        {
+            is.read(reinterpret_cast<char*>(&U_), sizeofFields);
+        }
+    }
+
+    is.check(FUNCTION_NAME);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::sphParcel::readFields(Cloud<sphParcel>& c)
+{
+    const bool valid = c.size();
+
+    particle::readFields(c);
+
+    IOField<vector> U(c.fieldIOobject("U", IOobject::MUST_READ), valid);
+    c.checkFieldIOobject(c, U);
+
+    IOField<scalar> volume
+    (
+        c.fieldIOobject("volume", IOobject::MUST_READ),
+        valid
+    );
+    c.checkFieldIOobject(c, volume);
+
+    IOField<scalar> rho(c.fieldIOobject("rho", IOobject::MUST_READ), valid);
+    c.checkFieldIOobject(c, rho);
+
+    IOField<scalar> age(c.fieldIOobject("age", IOobject::MUST_READ), valid);
+    c.checkFieldIOobject(c, age);
+
+    IOField<label> originId
+    (
+        c.fieldIOobject("originId", IOobject::MUST_READ),
+        valid
+    );
+    c.checkFieldIOobject(c, originId);
+
+    // State fields of the absorption step: optional, so that a cloud written
+    // by another tool with only the five documented fields can be read
+    IOField<scalar> liquidTime
+    (
+        c.fieldIOobject("liquidTime", IOobject::READ_IF_PRESENT),
+        valid
+    );
+    const bool hasLiquidTime = liquidTime.size() == c.size();
+
+    IOField<label> airborne
+    (
+        c.fieldIOobject("airborne", IOobject::READ_IF_PRESENT),
+        valid
+    );
+    const bool hasAirborne = airborne.size() == c.size();
+
+    label i = 0;
+    for (sphParcel& p : c)
+    {
+        p.U_ = U[i];
+        p.volume_ = volume[i];
+        p.rho_ = rho[i];
+        p.age_ = age[i];
+        p.originId_ = originId[i];
+        p.liquidTime_ = (hasLiquidTime ? liquidTime[i] : 0);
+        p.airborne_ = (hasAirborne ? airborne[i] : 0);
+        ++i;
+    }
+}
+
+
+void Foam::sphParcel::writeFields(const Cloud<sphParcel>& c)
+{
+    particle::writeFields(c);
+
+    const label np = c.size();
+
+    IOField<vector> U(c.fieldIOobject("U", IOobject::NO_READ), np);
+    IOField<scalar> volume(c.fieldIOobject("volume", IOobject::NO_READ), np);
+    IOField<scalar> rho(c.fieldIOobject("rho", IOobject::NO_READ), np);
+    IOField<scalar> age(c.fieldIOobject("age", IOobject::NO_READ), np);
+    IOField<scalar> liquidTime
+    (
+        c.fieldIOobject("liquidTime", IOobject::NO_READ),
+        np
+    );
+    IOField<label> originId
+    (
+        c.fieldIOobject("originId", IOobject::NO_READ),
+        np
+    );
+    IOField<label> airborne
+    (
+        c.fieldIOobject("airborne", IOobject::NO_READ),
+        np
+    );
+
+    label i = 0;
+    for (const sphParcel& p : c)
+    {
+        U[i] = p.U_;
+        volume[i] = p.volume_;
+        rho[i] = p.rho_;
+        age[i] = p.age_;
+        liquidTime[i] = p.liquidTime_;
+        originId[i] = p.originId_;
+        airborne[i] = p.airborne_;
+        ++i;
+    }
+
+    const bool valid = np > 0;
+
+    U.write(valid);
+    volume.write(valid);
+    rho.write(valid);
+    age.write(valid);
+    liquidTime.write(valid);
+    originId.write(valid);
+    airborne.write(valid);
+}
+
+
+// * * * * * * * * * * * * * * * IOstream Operators  * * * * * * * * * * * * //
+
+Foam::Ostream& Foam::operator<<(Ostream& os, const sphParcel& p)
+{
+    if (os.format() == IOstream::ASCII)
+    {
+        os  << static_cast<const particle&>(p)
+            << token::SPACE << p.U_
+            << token::SPACE << p.volume_
+            << token::SPACE << p.rho_
+            << token::SPACE << p.age_
+            << token::SPACE << p.liquidTime_
+            << token::SPACE << p.originId_
+            << token::SPACE << p.airborne_;
+    }
+    else
+    {
+        os  << static_cast<const particle&>(p);
+        os.write
+        (
+            reinterpret_cast<const char*>(&p.U_),
+            sphParcel::sizeofFields
+        );
+    }
+
+    os.check(FUNCTION_NAME);
+    return os;
+}
+
+
+// ************************************************************************* //
