@@ -1,0 +1,41 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     | built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM is.
+
+\*---------------------------------------------------------------------------*/
+
+#include "sphBoundaryParticles.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::sphBoundaryParticles::sphBoundaryParticles
+(
+    const UList<point>& positions,
+    const UList<vector>& U,
+    const UList<scalar>& mass,
+    const scalar rho
+)
+:
+    positions_(positions),
+    U_(U),
+    mass_(mass),
+    rho_(positions.size(), rho)
+{
+    if (U_.size() != positions_.size() || mass_.size() != positions_.size())
+    {
+        FatalErrorInFunction
+            << "Sizes differ: " << positions_.size() << " positions, "
+            << U_.size() << " velocities, " << mass_.size() << " masses"
+            << exit(FatalError);
+    }
+}
+
+
+// ************************************************************************* //

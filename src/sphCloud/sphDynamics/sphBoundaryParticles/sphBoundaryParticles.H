@@ -1,0 +1,141 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     | built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM is.
+
+Class
+    Foam::sphBoundaryParticles
+
+Description
+    Fixed SPH boundary particles (Morris et al. 1997) that represent walls:
+    positions that do not move, a prescribed velocity (zero for a wall at
+    rest, the wall velocity for a moving wall), a mass and a density.
+
+    Boundary particles take part in the fluid particles' continuity,
+    pressure and viscous sums; their density evolves by the continuity
+    equation (so a fluid particle pressing on a wall raises the wall
+    particles' pressure and is pushed back) but their position and velocity
+    do not change. Boundary-boundary pairs are skipped. Walls need layers of
+    boundary particles at least one kernel support radius thick.
+
+Usage
+    \verbatim
+    sphBoundaryParticles walls(wallPoints, wallU, wallMass, rho0);
+    dynamics.advance(deltaT, positions, U, mass, rho, walls);
+    \endverbatim
+
+SourceFiles
+    sphBoundaryParticles.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphBoundaryParticles_H
+#define sphBoundaryParticles_H
+
+#include "pointField.H"
+#include "scalarField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                    Class sphBoundaryParticles Declaration
+\*---------------------------------------------------------------------------*/
+
+class sphBoundaryParticles
+{
+    // Private Data
+
+        //- Positions [m]
+        pointField positions_;
+
+        //- Prescribed velocities [m/s]
+        vectorField U_;
+
+        //- Masses [kg]
+        scalarField mass_;
+
+        //- Densities [kg/m^3], evolved by the continuity equation
+        scalarField rho_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct empty (no walls)
+        sphBoundaryParticles() = default;
+
+        //- Construct from positions, velocities and masses, at density rho
+        sphBoundaryParticles
+        (
+            const UList<point>& positions,
+            const UList<vector>& U,
+            const UList<scalar>& mass,
+            const scalar rho
+        );
+
+
+    // Member Functions
+
+        //- Number of boundary particles
+        label size() const
+        {
+            return positions_.size();
+        }
+
+        //- Positions
+        const pointField& positions() const
+        {
+            return positions_;
+        }
+
+        //- Prescribed velocities
+        const vectorField& U() const
+        {
+            return U_;
+        }
+
+        //- Prescribed velocities, to change a wall's motion
+        vectorField& U()
+        {
+            return U_;
+        }
+
+        //- Masses
+        const scalarField& mass() const
+        {
+            return mass_;
+        }
+
+        //- Densities
+        const scalarField& rho() const
+        {
+            return rho_;
+        }
+
+        //- Densities, updated by the dynamics
+        scalarField& rho()
+        {
+            return rho_;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

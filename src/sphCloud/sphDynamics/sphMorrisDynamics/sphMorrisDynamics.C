@@ -1,0 +1,370 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     | built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM is.
+
+\*---------------------------------------------------------------------------*/
+
+#include "sphMorrisDynamics.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::FixedList<bool, 3> Foam::sphMorrisDynamics::readPeriodic
+(
+    const dictionary& dict
+)
+{
+    FixedList<bool, 3> periodic(false);
+
+    const wordList dirs(dict.getOrDefault<wordList>("periodic", wordList()));
+
+    for (const word& d : dirs)
+    {
+        if (d == "x")
+        {
+            periodic[0] = true;
+        }
+        else if (d == "y")
+        {
+            periodic[1] = true;
+        }
+        else if (d == "z")
+        {
+            periodic[2] = true;
+        }
+        else
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'periodic': unknown direction " << d
+                << ", valid directions are x, y and z"
+                << exit(FatalIOError);
+        }
+    }
+
+    return periodic;
+}
+
+
+Foam::boundBox Foam::sphMorrisDynamics::readPeriodicBox
+(
+    const dictionary& dict
+)
+{
+    const FixedList<bool, 3> periodic(readPeriodic(dict));
+
+    if (periodic[0] || periodic[1] || periodic[2])
+    {
+        const Pair<point> corners(dict.get<Pair<point>>("periodicBox"));
+        return boundBox(corners.first(), corners.second());
+    }
+
+    return boundBox(point::zero, point::zero);
+}
+
+
+Foam::scalar Foam::sphMorrisDynamics::maxAcceleration
+(
+    const label nFluid
+) const
+{
+    scalar a2 = magSqr(rates_.g());
+
+    for (label i = 0; i < nFluid; ++i)
+    {
+        a2 = max(a2, magSqr(dUdt_[i]));
+    }
+
+    return Foam::sqrt(a2);
+}
+
+
+void Foam::sphMorrisDynamics::load
+(
+    const UList<point>& positions,
+    const UList<vector>& U,
+    const UList<scalar>& mass,
+    const UList<scalar>& rho,
+    const sphBoundaryParticles& boundary
+)
+{
+    const label nF = positions.size();
+    const label nB = boundary.size();
+    const label nAll = nF + nB;
+
+    if (U.size() != nF || mass.size() != nF || rho.size() != nF)
+    {
+        FatalErrorInFunction
+            << "Sizes differ: " << nF << " positions, " << U.size()
+            << " velocities, " << mass.size() << " masses, " << rho.size()
+            << " densities" << exit(FatalError);
+    }
+
+    x_.setSize(nAll);
+    U_.setSize(nAll);
+    Ustar_.setSize(nAll);
+    dUdt_.setSize(nAll);
+    mass_.setSize(nAll);
+    rho_.setSize(nAll);
+    rhoStar_.setSize(nAll);
+    drhodt_.setSize(nAll);
+
+    for (label i = 0; i < nF; ++i)
+    {
+        x_[i] = search_.wrapped(positions[i]);
+        U_[i] = U[i];
+        mass_[i] = mass[i];
+        rho_[i] = rho[i];
+    }
+
+    for (label b = 0; b < nB; ++b)
+    {
+        x_[nF + b] = boundary.positions()[b];
+        U_[nF + b] = boundary.U()[b];
+        mass_[nF + b] = boundary.mass()[b];
+        rho_[nF + b] = boundary.rho()[b];
+    }
+
+    if (kernelPtr_->nDim() == 2)
+    {
+        for (label i = 0; i < nF; ++i)
+        {
+            U_[i].z() = 0;
+        }
+    }
+
+    search_.update(x_);
+    ++nSearches_;
+
+    rates_.calculate(search_, nF, x_, U_, mass_, rho_, dUdt_, drhodt_);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::sphMorrisDynamics::sphMorrisDynamics
+(
+    const dictionary& dict,
+    const label nDim,
+    const vector& g
+)
+:
+    sphMorrisDynamics
+    (
+        dict.get<word>("kernel"),
+        nDim,
+        dict.get<scalar>("h"),
+        sphFluidProperties(dict),
+        g,
+        dict.getOrDefault<scalar>("skin", 0.1),
+        readPeriodicBox(dict),
+        readPeriodic(dict),
+        sphStableTimeStep(dict)
+    )
+{
+    if (!(h_ > 0) || skin_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Need h > 0 and skin >= 0, not h " << h_ << " skin " << skin_
+            << exit(FatalIOError);
+    }
+}
+
+
+Foam::sphMorrisDynamics::sphMorrisDynamics
+(
+    const word& kernelType,
+    const label nDim,
+    const scalar h,
+    const sphFluidProperties& props,
+    const vector& g,
+    const scalar skin,
+    const boundBox& periodicBox,
+    const FixedList<bool, 3>& periodic,
+    const sphStableTimeStep& timeStep
+)
+:
+    kernelPtr_(sphKernel::New(kernelType, nDim)),
+    h_(h),
+    props_(props),
+    timeStep_(timeStep),
+    skin_(skin),
+    search_
+    (
+        (1 + skin)*kernelPtr_->supportRadius(h),
+        periodicBox,
+        periodic
+    ),
+    rates_
+    (
+        *kernelPtr_,
+        props_,
+        h_,
+        nDim == 2 ? vector(g.x(), g.y(), 0) : g
+    ),
+    nSubSteps_(0),
+    nSearches_(0)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::sphMorrisDynamics::stableDeltaT
+(
+    const UList<point>& positions,
+    const UList<vector>& U,
+    const UList<scalar>& mass,
+    const UList<scalar>& rho,
+    const sphBoundaryParticles& boundary
+)
+{
+    const label nF = positions.size();
+
+    if (nF == 0)
+    {
+        return GREAT;
+    }
+
+    load(positions, U, mass, rho, boundary);
+
+    return timeStep_.deltaT(h_, props_.c(), props_.nu(), maxAcceleration(nF));
+}
+
+
+Foam::label Foam::sphMorrisDynamics::advance
+(
+    const scalar deltaT,
+    UList<point>& positions,
+    UList<vector>& U,
+    const UList<scalar>& mass,
+    UList<scalar>& rho,
+    sphBoundaryParticles& boundary
+)
+{
+    nSubSteps_ = 0;
+    nSearches_ = 0;
+
+    const label nF = positions.size();
+
+    if (nF == 0 || !(deltaT > 0))
+    {
+        return 0;
+    }
+
+    load(positions, U, mass, rho, boundary);
+
+    const label nAll = x_.size();
+    const bool planar = (kernelPtr_->nDim() == 2);
+
+    const scalar dtStable =
+        timeStep_.deltaT(h_, props_.c(), props_.nu(), maxAcceleration(nF));
+
+    const label nSub = max(label(1), label(std::ceil(deltaT/dtStable)));
+    const scalar dt = deltaT/nSub;
+    const scalar halfDt = 0.5*dt;
+
+    // Displacement allowed between neighbour searches: half the skin
+    const scalar maxDisp = 0.5*skin_*kernelPtr_->supportRadius(h_);
+    scalar disp = 0;
+
+    for (label n = 0; n < nSub; ++n)
+    {
+        // Kick, drift and predict
+        scalar vMax2 = 0;
+
+        for (label i = 0; i < nF; ++i)
+        {
+            U_[i] += halfDt*dUdt_[i];
+            if (planar)
+            {
+                U_[i].z() = 0;
+            }
+            x_[i] += dt*U_[i];
+            Ustar_[i] = U_[i] + halfDt*dUdt_[i];
+            vMax2 = max(vMax2, magSqr(U_[i]));
+        }
+
+        for (label i = nF; i < nAll; ++i)
+        {
+            Ustar_[i] = U_[i];
+        }
+
+        for (label i = 0; i < nAll; ++i)
+        {
+            rho_[i] += halfDt*drhodt_[i];
+            rhoStar_[i] = rho_[i] + halfDt*drhodt_[i];
+        }
+
+        if (search_.anyPeriodic())
+        {
+            for (label i = 0; i < nF; ++i)
+            {
+                x_[i] = search_.wrapped(x_[i]);
+            }
+        }
+
+        // Rebuild the pair list if two particles may have closed the skin
+        disp += dt*Foam::sqrt(vMax2);
+        if (disp > maxDisp || skin_ == 0)
+        {
+            search_.update(x_);
+            ++nSearches_;
+            disp = 0;
+        }
+
+        rates_.calculate
+        (
+            search_, nF, x_, Ustar_, mass_, rhoStar_, dUdt_, drhodt_
+        );
+
+        // Kick
+        for (label i = 0; i < nF; ++i)
+        {
+            U_[i] += halfDt*dUdt_[i];
+        }
+
+        for (label i = 0; i < nAll; ++i)
+        {
+            rho_[i] += halfDt*drhodt_[i];
+        }
+    }
+
+    for (label i = 0; i < nF; ++i)
+    {
+        positions[i] = x_[i];
+        U[i] = U_[i];
+        rho[i] = rho_[i];
+    }
+
+    scalarField& rhoB = boundary.rho();
+    forAll(rhoB, b)
+    {
+        rhoB[b] = rho_[nF + b];
+    }
+
+    nSubSteps_ = nSub;
+
+    return nSub;
+}
+
+
+Foam::label Foam::sphMorrisDynamics::advance
+(
+    const scalar deltaT,
+    UList<point>& positions,
+    UList<vector>& U,
+    const UList<scalar>& mass,
+    UList<scalar>& rho
+)
+{
+    sphBoundaryParticles none;
+    return advance(deltaT, positions, U, mass, rho, none);
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,101 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     | built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM is.
+
+Class
+    Foam::sphStableTimeStep
+
+Description
+    Stable explicit time step of weakly compressible SPH after Morris, Fox
+    and Zhu (1997):
+    \verbatim
+        dt = min(Ca h/c, Cv h^2/nu, Cf sqrt(h/|f|max))
+    \endverbatim
+    with Ca = 0.25 (acoustic, CFL), Cv = 0.125 (viscous diffusion) and
+    Cf = 0.25 (body force; |f|max is the largest acceleration magnitude).
+    A limit whose denominator is zero is ignored.
+
+Usage
+    \verbatim
+    timeStepCoeffs
+    {
+        acoustic    0.25;
+        viscous     0.125;
+        force       0.25;
+    }
+    \endverbatim
+
+SourceFiles
+    sphStableTimeStep.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphStableTimeStep_H
+#define sphStableTimeStep_H
+
+#include "dictionary.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                     Class sphStableTimeStep Declaration
+\*---------------------------------------------------------------------------*/
+
+class sphStableTimeStep
+{
+    // Private Data
+
+        //- Acoustic (CFL) coefficient
+        scalar acoustic_;
+
+        //- Viscous coefficient
+        scalar viscous_;
+
+        //- Body-force coefficient
+        scalar force_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct with Morris et al.'s coefficients 0.25, 0.125, 0.25
+        sphStableTimeStep();
+
+        //- Construct from an optional timeStepCoeffs sub-dictionary
+        explicit sphStableTimeStep(const dictionary& dict);
+
+
+    // Member Functions
+
+        //- Stable time step for smoothing length h, sound speed c,
+        //  kinematic viscosity nu and largest acceleration magnitude fMax
+        scalar deltaT
+        (
+            const scalar h,
+            const scalar c,
+            const scalar nu,
+            const scalar fMax
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
