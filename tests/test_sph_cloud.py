@@ -46,3 +46,49 @@ def test_plic_reconstruction(tmp_path):
     assert number(out, "max |mean - centroid|/stderr") < 5
     assert number(out, "points differing, reversed order") == 0
     assert number(out, "points equal, other time index") == 0
+
+
+def check_parcel_io(out, vtk=True):
+    assert "All checks passed" in out
+    n = number(out, "written particles")
+    assert n == 216
+    assert number(out, "read particles") == n
+    assert number(out, "fields differing") == 0
+    assert number(out, "max position error") < 1e-12
+    assert number(out, "left through open patch") == number(
+        out, "expected to leave"
+    ) == n / 2
+    assert number(out, "remaining") == n / 2
+    assert number(out, "volume conservation error") < 1e-12
+    assert number(out, "wrong reflected velocity") == 0
+    assert number(out, "wrong fields after moves") == 0
+    assert number(out, "outside their cell") == 0
+    if vtk:
+        assert number(out, "fields in the VTK file") == 7
+
+
+@pytest.mark.parametrize("fmt", ["ascii", "binary"])
+def test_sph_parcel_io(tmp_path, fmt):
+    case = unit_case("Test-sphParcelIO", tmp_path)
+    run(["foamDictionary", "-entry", "writeFormat", "-set", fmt,
+         "system/controlDict"], case)
+    out = run(["Test-sphParcelIO"], case).output
+    check_parcel_io(out)
+    cloud = case / "1" / "lagrangian" / "sphCloud"
+    for name in ("positions", "U", "volume", "rho", "age", "originId"):
+        assert (cloud / name).is_file()
+    assert list((case / "VTK" / "lagrangian" / "sphCloud").glob("*.vtp"))
+
+
+def test_sph_parcel_io_parallel(tmp_path):
+    """Two processors split in z: particles cross the processor patch."""
+    if shutil.which("mpirun") is None:
+        pytest.skip("no mpirun")
+    case = unit_case("Test-sphParcelIO", tmp_path)
+    run(["decomposePar"], case)
+    out = run(["mpirun", "-np", "2", "Test-sphParcelIO", "-parallel"],
+              case).output
+    check_parcel_io(out, vtk=False)
+    for proc in ("processor0", "processor1"):
+        assert (case / proc / "1" / "lagrangian" / "sphCloud" /
+                "volume").is_file()
