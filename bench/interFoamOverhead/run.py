@@ -1,0 +1,111 @@
+#!/usr/bin/env python3
+"""Overhead of hybridInterFoam with no particle cloud against stock
+interFoam: the same damBreak case, run alternately by both solvers in this
+one script, several times each, in alternating order; prints the ratios of
+the median wall-clock time, of the fastest run, of the CPU time (user +
+system, which other load on the machine disturbs least) and of the peak
+memory.  Target: a run-time ratio of at most 1.02.
+
+    . etc/bashrc && build/venv/bin/python bench/interFoamOverhead/run.py \
+        [--cells-per-a 30] [--end-time 0.1] [--repeats 3]
+"""
+
+import argparse
+import os
+import shutil
+import statistics
+import subprocess
+import tempfile
+import time
+from pathlib import Path
+
+from foamlib import FoamCase
+
+PROJECT = Path(__file__).resolve().parents[2]
+
+
+def run_measured(args, cwd):
+    """Wall-clock seconds, CPU seconds and peak resident memory (MiB)."""
+    with open(Path(cwd) / f"log.{args[0]}", "w") as log:
+        start = time.perf_counter()
+        proc = subprocess.Popen(args, cwd=cwd, stdout=log,
+                                stderr=subprocess.STDOUT)
+        _, status, usage = os.wait4(proc.pid, 0)
+        seconds = time.perf_counter() - start
+    if os.waitstatus_to_exitcode(status) != 0:
+        raise SystemExit(f"{args[0]} failed in {cwd}")
+    return seconds, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024.0
+
+
+def make_case(root, cells_per_a, end_time):
+    case = Path(root) / "damBreak"
+    shutil.copytree(PROJECT / "tutorials" / "damBreak", case)
+    shutil.copytree(case / "0.orig", case / "0")
+    # The block's cell counts are 8a x 4a at 10 cells per a
+    mesh = case / "system" / "blockMeshDict"
+    mesh.write_text(mesh.read_text().replace(
+        "(80 40 1)", f"({8 * cells_per_a} {4 * cells_per_a} 1)"))
+    control = FoamCase(case).control_dict
+    control["endTime"] = end_time
+    control["writeInterval"] = end_time
+    for app in ("blockMesh", "setFields"):
+        subprocess.run([app], cwd=case, check=True,
+                       stdout=subprocess.DEVNULL)
+    return case
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--cells-per-a", type=int, default=30)
+    parser.add_argument("--end-time", type=float, default=0.1)
+    parser.add_argument("--repeats", type=int, default=3)
+    opts = parser.parse_args()
+
+    with tempfile.TemporaryDirectory() as tmp:
+        base = make_case(tmp, opts.cells_per_a, opts.end_time)
+        cases = {}
+        for solver in ("interFoam", "hybridInterFoam"):
+            cases[solver] = Path(tmp) / solver
+            shutil.copytree(base, cases[solver])
+
+        times = {s: [] for s in cases}
+        cpu = {s: [] for s in cases}
+        memory = {s: [] for s in cases}
+        for i in range(opts.repeats):
+            # Alternate the order so drifts of the machine cancel
+            order = list(cases) if i % 2 == 0 else list(cases)[::-1]
+            for solver in order:
+                for d in cases[solver].iterdir():
+                    if d.name not in ("0", "constant", "system") and \
+                            d.name[0].isdigit():
+                        shutil.rmtree(d)
+                shutil.rmtree(cases[solver] / "postProcessing",
+                              ignore_errors=True)
+                s, c, m = run_measured([solver], cases[solver])
+                times[solver].append(s)
+                cpu[solver].append(c)
+                memory[solver].append(m)
+                print(f"  run {i + 1}: {solver:16s} {s:8.2f} s wall "
+                      f"{c:8.2f} s cpu {m:8.1f} MiB", flush=True)
+
+    cells = 32 * opts.cells_per_a ** 2
+    print(f"damBreak, {cells} cells, end time {opts.end_time} s, "
+          f"{opts.repeats} runs each")
+    print(f"{'':18s}{'median wall':>12s}{'best wall':>11s}"
+          f"{'median cpu':>12s}{'peak MiB':>10s}")
+    row = {}
+    for solver in cases:
+        row[solver] = (
+            statistics.median(times[solver]), min(times[solver]),
+            statistics.median(cpu[solver]), max(memory[solver]),
+        )
+        print(f"{solver:18s}{row[solver][0]:12.2f}{row[solver][1]:11.2f}"
+              f"{row[solver][2]:12.2f}{row[solver][3]:10.1f}")
+    ratio = [h / s for h, s in zip(row["hybridInterFoam"], row["interFoam"])]
+    print(f"{'ratio':18s}{ratio[0]:12.3f}{ratio[1]:11.3f}"
+          f"{ratio[2]:12.3f}{ratio[3]:10.3f}")
+    print(f"run-time ratio (median cpu) {ratio[2]:.3f} (target <= 1.02); "
+          f"peak-memory ratio {ratio[3]:.3f}")
+
+if __name__ == "__main__":
+    main()
