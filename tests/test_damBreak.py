@@ -206,3 +206,25 @@ def test_progress_and_timings(damBreak):
     assert "s left" in out
     for part in ("grid", "particles", "function objects", "I/O"):
         assert re.search(rf"^    {part}.*: \S+ s", out, flags=re.M), part
+
+
+def test_decomposed_run(tmp_path):
+    """The tutorial's Allrun parallel: decomposePar, mpirun -np 2
+    hybridInterFoam -parallel, reconstructPar; the ledger is global (one
+    file, summed over processors) and closes as in serial."""
+    case = copy_tutorial("damBreak", tmp_path)
+    shutil.rmtree(case / "0")
+    converge_alpha(case)
+    run(["./Allrun", "parallel"], case, log="log.Allrun")
+    assert (case / "processor1").is_dir()
+    log = (case / "log.hybridInterFoam").read_text()
+    assert "nProcs : 2" in log
+    assert not (case / "processor0" / "postProcessing").exists()
+    ledger = read_ledger(case)
+    assert np.abs(ledger["drift"]).max() < 1e-10
+    final = FoamCase(case)[-1]
+    assert final.time == pytest.approx(0.4)
+    alpha = np.asarray(final["alpha.water"].internal_field)
+    assert alpha.size == 80 * 40
+    cell = (0.05715 / 10) ** 2 * 0.05715 * 0.1
+    assert alpha.sum() * cell == pytest.approx(ledger["cells"][-1], rel=1e-5)
