@@ -38,4 +38,30 @@ Foam::sphBoundaryParticles::sphBoundaryParticles
 }
 
 
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::sphBoundaryParticles::setWall
+(
+    const UList<vector>& wallNormal,
+    const UList<scalar>& wallDistance
+)
+{
+    if
+    (
+        wallNormal.size() != positions_.size()
+     || wallDistance.size() != positions_.size()
+    )
+    {
+        FatalErrorInFunction
+            << "Sizes differ: " << positions_.size() << " positions, "
+            << wallNormal.size() << " wall normals, " << wallDistance.size()
+            << " wall distances" << exit(FatalError);
+    }
+
+    wallNormal_ = wallNormal;
+    wallNormal_ /= mag(wallNormal_) + VSMALL;
+    wallDistance_ = wallDistance;
+}
+
+
 // ************************************************************************* //

@@ -24,9 +24,22 @@ Description
     do not change. Boundary-boundary pairs are skipped. Walls need layers of
     boundary particles at least one kernel support radius thick.
 
+    Optionally each boundary particle also knows the wall it stands for:
+    the unit normal n_B into the fluid and its distance d_B from the wall.
+    The viscous term then uses Morris et al.'s (1997) extrapolated velocity
+    for a fluid particle A at distance d_A = (x_A - x_B).n_B - d_B from the
+    wall:
+    \verbatim
+        v_AB = beta (v_A - v_B),   beta = min(1 + d_B/d_A, betaMax = 1.5)
+    \endverbatim
+    which imposes no-slip on the wall surface itself; without it a plain
+    layer of particles at rest acts as a wall about one particle spacing
+    further out.
+
 Usage
     \verbatim
     sphBoundaryParticles walls(wallPoints, wallU, wallMass, rho0);
+    walls.setWall(wallNormals, wallDistances);      // optional
     dynamics.advance(deltaT, positions, U, mass, rho, walls);
     \endverbatim
 
@@ -66,6 +79,12 @@ class sphBoundaryParticles
         //- Densities [kg/m^3], evolved by the continuity equation
         scalarField rho_;
 
+        //- Unit wall normals into the fluid (empty: no extrapolation)
+        vectorField wallNormal_;
+
+        //- Distances from the wall [m] (empty: no extrapolation)
+        scalarField wallDistance_;
+
 
 public:
 
@@ -85,6 +104,33 @@ public:
 
 
     // Member Functions
+
+        //- Set the wall each particle stands for (unit normal into the
+        //  fluid, distance from the wall) for Morris's velocity
+        //  extrapolation in the viscous term
+        void setWall
+        (
+            const UList<vector>& wallNormal,
+            const UList<scalar>& wallDistance
+        );
+
+        //- True if the walls are set
+        bool hasWall() const
+        {
+            return wallNormal_.size() == positions_.size() && size();
+        }
+
+        //- Wall normals
+        const vectorField& wallNormal() const
+        {
+            return wallNormal_;
+        }
+
+        //- Wall distances
+        const scalarField& wallDistance() const
+        {
+            return wallDistance_;
+        }
 
         //- Number of boundary particles
         label size() const

@@ -141,7 +141,11 @@ void Foam::sphMorrisDynamics::load
     search_.update(x_);
     ++nSearches_;
 
-    rates_.calculate(search_, nF, x_, U_, mass_, rho_, dUdt_, drhodt_);
+    rates_.calculate
+    (
+        search_, nF, x_, U_, mass_, rho_, dUdt_, drhodt_,
+        boundary.wallNormal(), boundary.wallDistance()
+    );
 }
 
 
@@ -164,7 +168,8 @@ Foam::sphMorrisDynamics::sphMorrisDynamics
         dict.getOrDefault<scalar>("skin", 0.1),
         readPeriodicBox(dict),
         readPeriodic(dict),
-        sphStableTimeStep(dict)
+        sphStableTimeStep(dict),
+        dict.getOrDefault<scalar>("wallBetaMax", 1.5)
     )
 {
     if (!(h_ > 0) || skin_ < 0)
@@ -186,7 +191,8 @@ Foam::sphMorrisDynamics::sphMorrisDynamics
     const scalar skin,
     const boundBox& periodicBox,
     const FixedList<bool, 3>& periodic,
-    const sphStableTimeStep& timeStep
+    const sphStableTimeStep& timeStep,
+    const scalar wallBetaMax
 )
 :
     kernelPtr_(sphKernel::New(kernelType, nDim)),
@@ -205,7 +211,8 @@ Foam::sphMorrisDynamics::sphMorrisDynamics
         *kernelPtr_,
         props_,
         h_,
-        nDim == 2 ? vector(g.x(), g.y(), 0) : g
+        nDim == 2 ? vector(g.x(), g.y(), 0) : g,
+        wallBetaMax
     ),
     nSubSteps_(0),
     nSearches_(0)
@@ -319,7 +326,8 @@ Foam::label Foam::sphMorrisDynamics::advance
 
         rates_.calculate
         (
-            search_, nF, x_, Ustar_, mass_, rhoStar_, dUdt_, drhodt_
+            search_, nF, x_, Ustar_, mass_, rhoStar_, dUdt_, drhodt_,
+            boundary.wallNormal(), boundary.wallDistance()
         );
 
         // Kick

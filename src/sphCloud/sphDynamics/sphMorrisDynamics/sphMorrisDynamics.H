@@ -58,6 +58,7 @@ Usage
         periodic    (x);            // optional, with periodicBox
         periodicBox ((0 0 0) (0.01 0.01 0.01));
         timeStepCoeffs { acoustic 0.25; viscous 0.125; force 0.25; }
+        wallBetaMax 1.5;            // optional, see sphMorrisRates
     }
     \endverbatim
 
@@ -76,6 +77,7 @@ Usage
         periodic    | periodic directions (x y z)          | no       | ()
         periodicBox | box for periodic directions          | if periodic |
         timeStepCoeffs | see sphStableTimeStep             | no       |
+        wallBetaMax | cap of the wall velocity extrapolation | no     | 1.5
     \endtable
 
     Reference:
@@ -208,7 +210,8 @@ public:
             const scalar skin = 0.1,
             const boundBox& periodicBox = boundBox(point::zero, point::zero),
             const FixedList<bool, 3>& periodic = FixedList<bool, 3>(false),
-            const sphStableTimeStep& timeStep = sphStableTimeStep()
+            const sphStableTimeStep& timeStep = sphStableTimeStep(),
+            const scalar wallBetaMax = 1.5
         );
 
 

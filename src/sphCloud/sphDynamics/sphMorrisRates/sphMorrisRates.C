@@ -20,7 +20,8 @@ Foam::sphMorrisRates::sphMorrisRates
     const sphKernel& kernel,
     const sphFluidProperties& props,
     const scalar h,
-    const vector& g
+    const vector& g,
+    const scalar betaMax
 )
 :
     kernel_(kernel),
@@ -28,13 +29,14 @@ Foam::sphMorrisRates::sphMorrisRates
     h_(h),
     mu_(props.mu()),
     g_(g),
+    betaMax_(betaMax),
     p_()
 {
-    if (!(h_ > 0))
+    if (!(h_ > 0) || !(betaMax_ >= 1))
     {
         FatalErrorInFunction
-            << "Smoothing length must be positive, not " << h_
-            << exit(FatalError);
+            << "Need a smoothing length h > 0 and betaMax >= 1, not h "
+            << h_ << " betaMax " << betaMax_ << exit(FatalError);
     }
 }
 
@@ -50,9 +52,15 @@ void Foam::sphMorrisRates::calculate
     const UList<scalar>& mass,
     const UList<scalar>& rho,
     UList<vector>& dUdt,
-    UList<scalar>& drhodt
+    UList<scalar>& drhodt,
+    const UList<vector>& wallNormal,
+    const UList<scalar>& wallDistance
 )
 {
+    const bool extrapolate =
+        wallNormal.size() == x.size() - nFluid && wallNormal.size() > 0;
+    const scalar betaMax = betaMax_;
+
     const label nAll = x.size();
 
     p_.setSize(nAll);
@@ -121,7 +129,19 @@ void Foam::sphMorrisRates::calculate
         const scalar pTerm = p_[i]/(rhoi*rhoi) + p_[j]/(rhoj*rhoj);
         const scalar vTerm = twoMu*r*dW/(rhoi*rhoj*(r2 + eta2));
 
-        const vector f(vTerm*vij - pTerm*gradW);
+        vector vijVisc(vij);
+        if (extrapolate && j >= nFluid)
+        {
+            // Morris's artificial wall velocity: no-slip on the wall
+            const label b = j - nFluid;
+            const scalar dB = wallDistance[b];
+            const scalar dA = (rij & wallNormal[b]) - dB;
+            const scalar beta =
+                dA > betaMax*VSMALL ? min(1 + dB/dA, betaMax) : betaMax;
+            vijVisc *= beta;
+        }
+
+        const vector f(vTerm*vijVisc - pTerm*gradW);
 
         dUdt[i] += mj*f;
 

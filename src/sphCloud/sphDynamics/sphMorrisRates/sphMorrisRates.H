@@ -35,7 +35,16 @@ Description
     boundary particles. Boundary particles get a density rate but no
     acceleration (dUdt = 0); boundary-boundary pairs are skipped. Pairs
     with r_ij >= support or r_ij = 0 add nothing, so the pair list may come
-    from a search with a larger (Verlet-skin) radius.
+    from a search with a larger (Verlet-skin) radius. If wall normals and
+    distances of the boundary particles are given, the viscous term of a
+    fluid-boundary pair uses Morris's extrapolated relative velocity
+    beta (v_i - v_j), beta = min(1 + d_j/d_i, betaMax) (see
+    sphBoundaryParticles). Morris et al. cap beta at betaMax = 1.5 (the
+    default), which only bounds it as d_i -> 0 but also stops the
+    extrapolation short of the outer wall layers: in Test-sphPoiseuille
+    (h = 1.3 dx, 3 wall layers) the steady centre-line velocity is then
+    about 2% too high, and 0.1% with betaMax = 6 = 1 + 2.5 dx/(0.5 dx),
+    the value reached by the outermost layer for the first fluid layer.
 
     Reference:
     \verbatim
@@ -93,6 +102,9 @@ class sphMorrisRates
         //- Body force per unit mass [m/s^2]
         vector g_;
 
+        //- Cap of Morris's wall velocity extrapolation factor
+        scalar betaMax_;
+
         //- Pressure work array
         scalarField p_;
 
@@ -102,13 +114,15 @@ public:
     // Constructors
 
         //- Construct from a kernel (kept by reference), the fluid
-        //  properties, the smoothing length and the body force
+        //  properties, the smoothing length, the body force and the cap of
+        //  the wall velocity extrapolation factor
         sphMorrisRates
         (
             const sphKernel& kernel,
             const sphFluidProperties& props,
             const scalar h,
-            const vector& g
+            const vector& g,
+            const scalar betaMax = 1.5
         );
 
 
@@ -143,7 +157,9 @@ public:
             const UList<scalar>& mass,
             const UList<scalar>& rho,
             UList<vector>& dUdt,
-            UList<scalar>& drhodt
+            UList<scalar>& drhodt,
+            const UList<vector>& wallNormal = UList<vector>(),
+            const UList<scalar>& wallDistance = UList<scalar>()
         );
 };
 
