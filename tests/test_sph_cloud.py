@@ -92,3 +92,40 @@ def test_sph_parcel_io_parallel(tmp_path):
     for proc in ("processor0", "processor1"):
         assert (case / proc / "1" / "lagrangian" / "sphCloud" /
                 "volume").is_file()
+
+
+def test_seeding_model(tmp_path):
+    case = unit_case("Test-seedingModel", tmp_path)
+    out = run(["Test-seedingModel"], case).output
+    assert "All checks passed" in out
+    # 3 surface layers x 10 rows x the 5 columns with x > 0.5
+    assert number(out, "cells meeting eq. 1") == 150
+    assert number(out, "cells seeded") == 150
+    assert number(out, "cells wrongly (not) seeded") == 0
+    assert number(out, "cells overdrawn (> alpha V)") == 0
+    assert number(out, "max |Vparticles - dV|/V") < 1e-14
+    taken = number(out, "volume taken")
+    assert abs(number(out, "volume of particles") - taken) <= 1e-12 * taken
+    assert number(out, "particles differing, 2nd call") == 0
+
+
+@pytest.mark.parametrize("gamma", ["1.5", "0", "-0.2"])
+def test_seeding_bad_gamma(tmp_path, gamma):
+    case = unit_case("Test-seedingModel", tmp_path)
+    run(["foamDictionary", "-entry",
+         "subModels/underResolvedCellCoeffs/gamma", "-set", gamma,
+         "constant/sphCloudProperties"], case)
+    res = run(["Test-seedingModel"], case, check=False)
+    assert res.returncode != 0
+    assert "FOAM FATAL IO ERROR" in res.output
+    assert "'gamma'" in res.output
+    assert "sphCloudProperties" in res.output
+
+
+def test_seeding_unknown_model(tmp_path):
+    case = unit_case("Test-seedingModel", tmp_path)
+    run(["foamDictionary", "-entry", "subModels/seedingModel", "-set",
+         "underResolved", "constant/sphCloudProperties"], case)
+    res = run(["Test-seedingModel"], case, check=False)
+    assert res.returncode != 0
+    assert "underResolvedCell" in res.output and "none" in res.output

@@ -1,0 +1,61 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, built on OpenFOAM v1912.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+\*---------------------------------------------------------------------------*/
+
+#include "noSeeding.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace seedingModels
+{
+    defineTypeNameAndDebug(noSeeding, 0);
+    addToRunTimeSelectionTable(seedingModel, noSeeding, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::seedingModels::noSeeding::noSeeding
+(
+    const dictionary& subModels,
+    const fvMesh& mesh
+)
+:
+    seedingModel(typeName, subModels, mesh)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::seedingModels::noSeeding::seed
+(
+    const volScalarField& alpha,
+    const volVectorField&,
+    const scalar,
+    IDLList<sphParcel>&,
+    scalarField& dV
+) const
+{
+    dV.setSize(alpha.size());
+    dV = 0;
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,89 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, built on OpenFOAM v1912.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+Class
+    Foam::seedingModels::noSeeding
+
+Description
+    Null seeding model: no particles, nothing taken from the grid.
+
+Usage
+    \verbatim
+    subModels { seedingModel none; }
+    \endverbatim
+
+SourceFiles
+    noSeeding.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef noSeeding_H
+#define noSeeding_H
+
+#include "seedingModel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace seedingModels
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class noSeeding Declaration
+\*---------------------------------------------------------------------------*/
+
+class noSeeding
+:
+    public seedingModel
+{
+public:
+
+    //- Runtime type information
+    TypeName("none");
+
+
+    // Constructors
+
+        noSeeding(const dictionary& subModels, const fvMesh& mesh);
+
+
+    //- Destructor
+    virtual ~noSeeding() = default;
+
+
+    // Member Functions
+
+        //- No particles; dV = 0
+        virtual label seed
+        (
+            const volScalarField& alpha,
+            const volVectorField& U,
+            const scalar rho,
+            IDLList<sphParcel>& particles,
+            scalarField& dV
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace seedingModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

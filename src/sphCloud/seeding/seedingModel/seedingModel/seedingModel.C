@@ -1,0 +1,77 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, built on OpenFOAM v1912.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+\*---------------------------------------------------------------------------*/
+
+#include "seedingModel.H"
+#include "Time.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(seedingModel, 0);
+    defineRunTimeSelectionTable(seedingModel, dictionary);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::seedingModel::seedingModel
+(
+    const word& modelType,
+    const dictionary& subModels,
+    const fvMesh& mesh
+)
+:
+    mesh_(mesh),
+    coeffs_(subModels.subOrEmptyDict(modelType + "Coeffs"))
+{}
+
+
+// * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
+
+bool Foam::seedingModel::checkCourantLimits
+(
+    const scalar gamma,
+    const Time& runTime
+)
+{
+    bool warned = false;
+
+    for (const word& key : wordList({"maxCo", "maxAlphaCo"}))
+    {
+        scalar limit = GREAT;
+        if
+        (
+            runTime.controlDict().readIfPresent(key, limit)
+         && gamma >= limit
+        )
+        {
+            WarningInFunction
+                << "Seeding threshold gamma = " << gamma << " >= " << key
+                << " = " << limit << " of " << runTime.controlDict().name()
+                << nl << "    |u| dt/dx is the cell Courant number, so no "
+                << "cell can meet |u_i| dt > gamma dx_i: nothing will be "
+                << "seeded" << endl;
+            warned = true;
+        }
+    }
+
+    return warned;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,170 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, built on OpenFOAM v1912.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+Class
+    Foam::seedingModel
+
+Description
+    Run-time selectable base class of the models that turn VOF liquid into
+    SPH particles (seeding).
+
+    A model looks at the volume fraction and velocity fields and returns
+    the new particles together with the liquid volume it took from each
+    cell, so that the solver removes exactly that volume from alpha and the
+    total liquid volume (grid plus particles) is conserved.  The model
+    never takes more than alpha*V from a cell.
+
+    Selected by the keyword seedingModel in the subModels dictionary of
+    constant/sphCloudProperties; coefficients in \<model\>Coeffs.
+
+Usage
+    \verbatim
+    subModels
+    {
+        seedingModel    underResolvedCell;   // or none
+        underResolvedCellCoeffs { gamma 0.5; particleVolume 1e-9; }
+    }
+    \endverbatim
+
+SourceFiles
+    seedingModel.C
+    seedingModelNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef seedingModel_H
+#define seedingModel_H
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "dictionary.H"
+#include "runTimeSelectionTables.H"
+#include "IDLList.H"
+#include "sphParcel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class seedingModel Declaration
+\*---------------------------------------------------------------------------*/
+
+class seedingModel
+{
+protected:
+
+    // Protected Data
+
+        //- The mesh
+        const fvMesh& mesh_;
+
+        //- The model's coefficients (\<type\>Coeffs, empty if absent)
+        const dictionary coeffs_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("seedingModel");
+
+
+    // Declare run-time constructor selection table
+
+        declareRunTimeSelectionTable
+        (
+            autoPtr,
+            seedingModel,
+            dictionary,
+            (const dictionary& subModels, const fvMesh& mesh),
+            (subModels, mesh)
+        );
+
+
+    // Constructors
+
+        //- Construct from the subModels dictionary, the model type and mesh
+        seedingModel
+        (
+            const word& modelType,
+            const dictionary& subModels,
+            const fvMesh& mesh
+        );
+
+        //- No copy construct
+        seedingModel(const seedingModel&) = delete;
+
+        //- No copy assignment
+        void operator=(const seedingModel&) = delete;
+
+
+    //- Select from the keyword seedingModel of the subModels dictionary
+    static autoPtr<seedingModel> New
+    (
+        const dictionary& subModels,
+        const fvMesh& mesh
+    );
+
+
+    //- Destructor
+    virtual ~seedingModel() = default;
+
+
+    // Static Member Functions
+
+        //- Warn when gamma >= maxCo or maxAlphaCo of system/controlDict
+        //  (|u| dt/dx is the cell Courant number, so a threshold at or
+        //  above the Courant limit can never be met).  Returns true if a
+        //  warning was given.
+        static bool checkCourantLimits
+        (
+            const scalar gamma,
+            const Time& runTime
+        );
+
+
+    // Member Functions
+
+        //- The coefficients dictionary
+        const dictionary& coeffs() const
+        {
+            return coeffs_;
+        }
+
+        //- Seed from alpha and U over the current time step: append the new
+        //  particles (density rho) and set dV[celli] to the liquid volume
+        //  taken from each cell (the sum of its particles' volumes).
+        //  Returns the number of particles made on this processor.
+        virtual label seed
+        (
+            const volScalarField& alpha,
+            const volVectorField& U,
+            const scalar rho,
+            IDLList<sphParcel>& particles,
+            scalarField& dV
+        ) const = 0;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

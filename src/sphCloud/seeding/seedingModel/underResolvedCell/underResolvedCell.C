@@ -1,0 +1,283 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, built on OpenFOAM v1912.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+\*---------------------------------------------------------------------------*/
+
+#include "underResolvedCell.H"
+#include "addToRunTimeSelectionTable.H"
+#include "plicReconstruction.H"
+#include "interpolationCellPoint.H"
+#include "globalIndex.H"
+#include "fvcGrad.H"
+#include "boundBox.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace seedingModels
+{
+    defineTypeNameAndDebug(underResolvedCell, 0);
+    addToRunTimeSelectionTable(seedingModel, underResolvedCell, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::seedingModels::underResolvedCell::underResolvedCell
+(
+    const dictionary& subModels,
+    const fvMesh& mesh
+)
+:
+    seedingModel(typeName, subModels, mesh),
+    gamma_(0),
+    particleVolume_(-1),
+    particleSpacing_(-1),
+    alphaMin_(0.01),
+    alphaMax_(0.99),
+    outwardOnly_(false),
+    seedFraction_(1),
+    maxParticlesPerCell_(1000)
+{
+    // The coefficients must exist: look them up in subModels so that the
+    // error names the file and the missing dictionary
+    const dictionary& dict = subModels.subDict(word(typeName) + "Coeffs");
+
+    gamma_ = dict.get<scalar>("gamma");
+    if (!(gamma_ > 0 && gamma_ < 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'gamma' = " << gamma_ << " must lie in (0, 1)"
+            << exit(FatalIOError);
+    }
+
+    const bool hasVolume = dict.found("particleVolume", keyType::LITERAL);
+    const bool hasSpacing = dict.found("particleSpacing", keyType::LITERAL);
+    if (hasVolume == hasSpacing)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Give exactly one of the entries 'particleVolume' and "
+            << "'particleSpacing'" << exit(FatalIOError);
+    }
+    if (hasVolume)
+    {
+        particleVolume_ = dict.get<scalar>("particleVolume");
+        if (!(particleVolume_ > 0))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'particleVolume' = " << particleVolume_
+                << " must be positive" << exit(FatalIOError);
+        }
+    }
+    else
+    {
+        particleSpacing_ = dict.get<scalar>("particleSpacing");
+        if (!(particleSpacing_ > 0 && particleSpacing_ <= 1))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'particleSpacing' = " << particleSpacing_
+                << " must lie in (0, 1]" << exit(FatalIOError);
+        }
+    }
+
+    alphaMin_ = dict.getOrDefault<scalar>("alphaMin", alphaMin_);
+    alphaMax_ = dict.getOrDefault<scalar>("alphaMax", alphaMax_);
+    if (!(alphaMin_ >= 0 && alphaMin_ < alphaMax_ && alphaMax_ <= 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entries 'alphaMin' = " << alphaMin_ << " and 'alphaMax' = "
+            << alphaMax_ << " must satisfy 0 <= alphaMin < alphaMax <= 1"
+            << exit(FatalIOError);
+    }
+
+    outwardOnly_ = dict.getOrDefault<bool>("outwardOnly", outwardOnly_);
+
+    seedFraction_ = dict.getOrDefault<scalar>("seedFraction", seedFraction_);
+    if (!(seedFraction_ > 0 && seedFraction_ <= 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'seedFraction' = " << seedFraction_
+            << " must lie in (0, 1]" << exit(FatalIOError);
+    }
+
+    maxParticlesPerCell_ =
+        dict.getOrDefault<label>("maxParticlesPerCell", maxParticlesPerCell_);
+    if (maxParticlesPerCell_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'maxParticlesPerCell' = " << maxParticlesPerCell_
+            << " must be at least 1" << exit(FatalIOError);
+    }
+
+    // A misspelt optional entry must not be silently ignored
+    for (const entry& e : dict)
+    {
+        if
+        (
+           !wordList
+            ({
+                "gamma", "particleVolume", "particleSpacing", "alphaMin",
+                "alphaMax", "outwardOnly", "seedFraction",
+                "maxParticlesPerCell"
+            }).found(e.keyword())
+        )
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown entry '" << e.keyword() << "'"
+                << exit(FatalIOError);
+        }
+    }
+
+    checkCourantLimits(gamma_, mesh.time());
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::seedingModels::underResolvedCell::selected
+(
+    const label celli,
+    const scalar alpha,
+    const vector& U,
+    const vector& nOut,
+    const scalar dt
+) const
+{
+    if (!(alpha > alphaMin_ && alpha < alphaMax_))
+    {
+        return false;
+    }
+
+    if (outwardOnly_ && (U & nOut) <= 0)
+    {
+        return false;
+    }
+
+    const boundBox bb(mesh_.points(), mesh_.cellPoints()[celli], false);
+    const vector dx = bb.span();
+
+    for (direction i = 0; i < vector::nComponents; ++i)
+    {
+        if (mag(U[i])*dt > gamma_*dx[i])
+        {
+            return true;
+        }
+    }
+
+    return false;
+}
+
+
+Foam::scalar Foam::seedingModels::underResolvedCell::particleVolume
+(
+    const label celli
+) const
+{
+    if (particleVolume_ > 0)
+    {
+        return particleVolume_;
+    }
+    return mesh_.V()[celli]*pow3(particleSpacing_);
+}
+
+
+Foam::label Foam::seedingModels::underResolvedCell::seed
+(
+    const volScalarField& alpha,
+    const volVectorField& U,
+    const scalar rho,
+    IDLList<sphParcel>& particles,
+    scalarField& dV
+) const
+{
+    dV.setSize(mesh_.nCells());
+    dV = 0;
+
+    const scalar dt = mesh_.time().deltaTValue();
+    const label timeIndex = mesh_.time().timeIndex();
+
+    const volVectorField gradAlpha(fvc::grad(alpha));
+    const interpolationCellPoint<vector> UInterp(U);
+    const globalIndex globalCells(mesh_.nCells());
+
+    label nNew = 0;
+
+    forAll(alpha, celli)
+    {
+        const vector nOut =
+            plicReconstruction::youngsNormal(gradAlpha[celli]);
+
+        if
+        (
+            mag(nOut) == 0
+         || !selected(celli, alpha[celli], U[celli], nOut, dt)
+        )
+        {
+            continue;
+        }
+
+        const scalar V = mesh_.V()[celli];
+        const scalar vp = particleVolume(celli);
+        const scalar available = seedFraction_*alpha[celli]*V;
+
+        // floor: n*vp never exceeds the liquid volume of the cell
+        const label n = min
+        (
+            label(available/vp),
+            maxParticlesPerCell_
+        );
+        if (n < 1)
+        {
+            continue;
+        }
+
+        const plicReconstruction plic(mesh_, celli, nOut, alpha[celli]);
+
+        const label gc = globalCells.toGlobal(celli);
+        const label seed = plicReconstruction::randomSeed(gc, timeIndex);
+        Random rnd(seed);
+
+        const List<point> pts = plic.samplePoints(n, rnd);
+
+        scalar taken = 0;
+        forAll(pts, k)
+        {
+            sphParcel* p = new sphParcel
+            (
+                mesh_,
+                pts[k],
+                celli,
+                UInterp.interpolate(pts[k], celli),
+                vp,
+                rho,
+                plicReconstruction::randomSeed(seed, k)
+            );
+
+            // The tracking decomposition may place a point of a warped
+            // cell in a neighbour: the liquid is still taken from celli
+            particles.append(p);
+            taken += vp;
+        }
+
+        dV[celli] = taken;
+        nNew += n;
+    }
+
+    return nNew;
+}
+
+
+// ************************************************************************* //
