@@ -198,6 +198,13 @@ public:
                 return pairJ_;
             }
 
+            //- Point indices in bin order of the last update (a spatial
+            //  sort, to renumber points for memory locality)
+            const labelList& binOrder() const
+            {
+                return binPoints_;
+            }
+
 
         // Geometry
 

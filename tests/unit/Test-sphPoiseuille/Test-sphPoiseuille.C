@@ -270,7 +270,7 @@ int main(int argc, char *argv[])
 
         Info<< "kernel " << kernelName << " particles " << x.size()
             << " walls " << walls.size() << " subSteps " << nSub
-            << " maxUy/v0 " << maxUy << " yRange/L " << yMin/L << ' '
+            << " maxUy/v0 " << maxUy << " yMin/L " << yMin/L << " yMax/L "
             << yMax/L << " cpuSeconds " << timer.elapsedTime() << nl;
 
         if (maxUy > 0.01 || yMin < 0 || yMax > L)

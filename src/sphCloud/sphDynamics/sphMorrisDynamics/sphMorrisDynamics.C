@@ -114,20 +114,68 @@ void Foam::sphMorrisDynamics::load
     rhoStar_.setSize(nAll);
     drhodt_.setSize(nAll);
 
-    for (label i = 0; i < nF; ++i)
+    // Spatial sort: fluid and boundary particles each in bin order
     {
-        x_[i] = search_.wrapped(positions[i]);
-        U_[i] = U[i];
-        mass_[i] = mass[i];
-        rho_[i] = rho[i];
+        pointField xAll(nAll);
+        for (label i = 0; i < nF; ++i)
+        {
+            xAll[i] = search_.wrapped(positions[i]);
+        }
+        for (label b = 0; b < nB; ++b)
+        {
+            xAll[nF + b] = boundary.positions()[b];
+        }
+
+        search_.update(xAll);
+        ++nSearches_;
+
+        const labelList& order = search_.binOrder();
+        perm_.setSize(nAll);
+        label k = 0;
+        for (const label i : order)
+        {
+            if (i < nF)
+            {
+                perm_[k++] = i;
+            }
+        }
+        for (const label i : order)
+        {
+            if (i >= nF)
+            {
+                perm_[k++] = i;
+            }
+        }
+
+        for (k = 0; k < nAll; ++k)
+        {
+            x_[k] = xAll[perm_[k]];
+        }
     }
 
-    for (label b = 0; b < nB; ++b)
+    const bool walls = boundary.hasWall();
+    wallNormal_.setSize(walls ? nB : 0);
+    wallDistance_.setSize(walls ? nB : 0);
+
+    for (label k = 0; k < nF; ++k)
     {
-        x_[nF + b] = boundary.positions()[b];
-        U_[nF + b] = boundary.U()[b];
-        mass_[nF + b] = boundary.mass()[b];
-        rho_[nF + b] = boundary.rho()[b];
+        const label i = perm_[k];
+        U_[k] = U[i];
+        mass_[k] = mass[i];
+        rho_[k] = rho[i];
+    }
+
+    for (label k = nF; k < nAll; ++k)
+    {
+        const label b = perm_[k] - nF;
+        U_[k] = boundary.U()[b];
+        mass_[k] = boundary.mass()[b];
+        rho_[k] = boundary.rho()[b];
+        if (walls)
+        {
+            wallNormal_[k - nF] = boundary.wallNormal()[b];
+            wallDistance_[k - nF] = boundary.wallDistance()[b];
+        }
     }
 
     if (kernelPtr_->nDim() == 2)
@@ -144,7 +192,7 @@ void Foam::sphMorrisDynamics::load
     rates_.calculate
     (
         search_, nF, x_, U_, mass_, rho_, dUdt_, drhodt_,
-        boundary.wallNormal(), boundary.wallDistance()
+        wallNormal_, wallDistance_
     );
 }
 
@@ -327,7 +375,7 @@ Foam::label Foam::sphMorrisDynamics::advance
         rates_.calculate
         (
             search_, nF, x_, Ustar_, mass_, rhoStar_, dUdt_, drhodt_,
-            boundary.wallNormal(), boundary.wallDistance()
+            wallNormal_, wallDistance_
         );
 
         // Kick
@@ -342,17 +390,18 @@ Foam::label Foam::sphMorrisDynamics::advance
         }
     }
 
-    for (label i = 0; i < nF; ++i)
+    for (label k = 0; k < nF; ++k)
     {
-        positions[i] = x_[i];
-        U[i] = U_[i];
-        rho[i] = rho_[i];
+        const label i = perm_[k];
+        positions[i] = x_[k];
+        U[i] = U_[k];
+        rho[i] = rho_[k];
     }
 
     scalarField& rhoB = boundary.rho();
-    forAll(rhoB, b)
+    for (label k = nF; k < nAll; ++k)
     {
-        rhoB[b] = rho_[nF + b];
+        rhoB[perm_[k] - nF] = rho_[k];
     }
 
     nSubSteps_ = nSub;

@@ -38,6 +38,10 @@ Description
       moved by more than half the skin since the last build (a Verlet list),
       so the search cost is shared by several sub-steps.
 
+    Internally the particles are renumbered in the search's bin order
+    (a spatial sort) at the start of each outer step, so that neighbours
+    are close in memory; the caller's lists keep their order.
+
     Positions are wrapped into the periodic box in periodic directions.
     Masses are constant (volume = mass/rho). With zero particles advance
     returns at once. Fixed boundary particles (sphBoundaryParticles) with a
@@ -147,6 +151,13 @@ class sphMorrisDynamics
             scalarField rho_;
             scalarField rhoStar_;
             scalarField drhodt_;
+            vectorField wallNormal_;
+            scalarField wallDistance_;
+
+            //- Work index k holds particle perm_[k] (fluid, then nFluid +
+            //  boundary index): the particles sorted by neighbour-search
+            //  bin, fluid and boundary apart, for memory locality
+            labelList perm_;
 
 
         // Statistics
@@ -237,7 +248,8 @@ public:
                 return props_;
             }
 
-            //- Neighbour search (pairs of the last sub-step)
+            //- Neighbour search (pairs of the last sub-step, numbered in
+            //  the internal, spatially sorted order)
             const sphNeighbourSearch& search() const
             {
                 return search_;
