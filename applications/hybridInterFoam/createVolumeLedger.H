@@ -3,6 +3,6 @@
 volumeLedger ledger
 (
     alpha1,
-    0,
+    sphPtr.valid() ? sphPtr->particleVolume() : 0,
     runTime.controlDict().subOrEmptyDict("volumeLedger")
 );

@@ -45,6 +45,7 @@ Usage
 #include "fvOptions.H"
 #include "CorrectPhi.H"
 #include "fvcSmooth.H"
+#include "sphCoupling.H"
 #include "volumeLedger.H"
 #include "solverTimers.H"
 
@@ -71,6 +72,7 @@ int main(int argc, char *argv[])
     #include "createAlphaFluxes.H"
     #include "initCorrectPhi.H"
     #include "createUfIfPresent.H"
+    #include "createSphCloud.H"
     #include "createVolumeLedger.H"
 
     turbulence->validate();
@@ -179,7 +181,11 @@ int main(int argc, char *argv[])
             }
         }
 
-        ledger.update(0, 0);
+        timers.start(solverTimers::PARTICLES);
+        #include "sphCloudEvolve.H"
+        timers.stop();
+
+        ledger.update(particleVolume, particleOutflow);
 
         timers.start(solverTimers::IO);
         runTime.write();

@@ -211,6 +211,8 @@ void Foam::sphNeighbourSearch::update(const UList<point>& points)
 
     if (nPoints < 2)
     {
+        // No pairs; the bin order of zero or one point is the identity
+        binPoints_ = identity(nPoints);
         return;
     }
 

@@ -213,7 +213,11 @@ Foam::scalar Foam::sphCloud::removeParticles(const UList<bool>& remove)
 }
 
 
-Foam::scalar Foam::sphCloud::moveParticles(const scalar dt)
+Foam::scalar Foam::sphCloud::moveParticles
+(
+    const scalar dt,
+    const bool endVelocity
+)
 {
     if (!active_)
     {
@@ -221,6 +225,7 @@ Foam::scalar Foam::sphCloud::moveParticles(const scalar dt)
     }
 
     sphParcel::trackingData td(*this, restitution_);
+    td.setEndVelocity(endVelocity);
 
     Cloud<sphParcel>::move(*this, td, dt);
 

@@ -282,7 +282,13 @@ public:
             //  mesh (walls reflect, open patches remove, processor patches
             //  transfer).  Returns the volume that left the domain in this
             //  call, on all processors [m^3].  Does nothing if inactive.
-            scalar moveParticles(const scalar dt);
+            //  With endVelocity, each parcel tracks with U and ends its
+            //  track with UEnd (an SPH step's mean and end velocities).
+            scalar moveParticles
+            (
+                const scalar dt,
+                const bool endVelocity = false
+            );
 
             //- Print a one-line summary
             void info() const;

@@ -41,6 +41,7 @@ Foam::sphParcel::trackingData::trackingData
 :
     particle::trackingData(cloud),
     restitution_(restitution),
+    endVelocity_(false),
     outflowVolume_(0),
     nOutflow_(0)
 {
@@ -68,7 +69,8 @@ Foam::sphParcel::sphParcel
     age_(0),
     liquidTime_(0),
     originId_(-1),
-    airborne_(0)
+    airborne_(0),
+    UEnd_(Zero)
 {}
 
 
@@ -90,7 +92,8 @@ Foam::sphParcel::sphParcel
     age_(0),
     liquidTime_(0),
     originId_(originId),
-    airborne_(0)
+    airborne_(0),
+    UEnd_(U)
 {}
 
 
@@ -114,6 +117,11 @@ bool Foam::sphParcel::move
         trackToAndHitFace(f*trackTime*U_, f, cloud, td);
 
         age_ += (stepFraction() - f0)*trackTime;
+    }
+
+    if (td.endVelocity() && td.keepParticle && !td.switchProcessor)
+    {
+        U_ = UEnd_;
     }
 
     return td.keepParticle;
@@ -165,6 +173,16 @@ void Foam::sphParcel::hitWallPatch(Cloud<sphParcel>&, trackingData& td)
     if (Un > 0)
     {
         U_ -= (1 + td.restitution())*Un*nw;
+    }
+
+    // The end-of-step velocity meets the same wall
+    if (td.endVelocity())
+    {
+        const scalar UEndn = UEnd_ & nw;
+        if (UEndn > 0)
+        {
+            UEnd_ -= (1 + td.restitution())*UEndn*nw;
+        }
     }
 }
 

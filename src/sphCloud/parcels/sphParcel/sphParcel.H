@@ -84,7 +84,7 @@ class sphParcel
     public particle
 {
     // Private Data
-    //  (order matters: the block from U_ to airborne_ is read and written
+    //  (order matters: the block from U_ to UEnd_ is read and written
     //  as one contiguous chunk of sizeofFields bytes in binary streams)
 
         //- Velocity [m/s]
@@ -108,6 +108,12 @@ class sphParcel
         //- 1 once the particle has been in gas, 0 before
         label airborne_;
 
+        //- Velocity at the end of the current SPH step [m/s].  In a step
+        //  with trackingData::endVelocity() the parcel tracks with U_ (the
+        //  step's mean velocity) and takes UEnd_ when its track ends; a
+        //  wall met on the way reflects both.  Not written to disk.
+        vector UEnd_;
+
 
 public:
 
@@ -123,6 +129,9 @@ public:
 
             //- Coefficient of restitution for the wall-normal velocity
             scalar restitution_;
+
+            //- Parcels end the track with their UEnd velocity
+            bool endVelocity_;
 
             //- Volume [m^3] of particles removed on open patches (local)
             scalar outflowVolume_;
@@ -149,6 +158,18 @@ public:
             scalar restitution() const
             {
                 return restitution_;
+            }
+
+            //- Whether parcels end the track with their UEnd velocity
+            bool endVelocity() const
+            {
+                return endVelocity_;
+            }
+
+            //- Set whether parcels end the track with their UEnd velocity
+            void setEndVelocity(const bool b)
+            {
+                endVelocity_ = b;
             }
 
             //- Volume removed on open patches on this processor [m^3]
@@ -251,6 +272,18 @@ public:
             vector& U()
             {
                 return U_;
+            }
+
+            //- Velocity at the end of the current SPH step
+            const vector& UEnd() const
+            {
+                return UEnd_;
+            }
+
+            //- Velocity at the end of the current SPH step
+            vector& UEnd()
+            {
+                return UEnd_;
             }
 
             scalar volume() const

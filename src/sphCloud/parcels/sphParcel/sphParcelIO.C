@@ -24,10 +24,10 @@ License
 
 const std::size_t Foam::sphParcel::sizeofFields
 (
-    // Bytes from U_ to the end of airborne_, the data block of this class:
-    // a vector, four scalars and two labels, declared in that order so that
-    // there is no padding between them
-    sizeof(vector) + 4*sizeof(scalar) + 2*sizeof(label)
+    // Bytes from U_ to the end of UEnd_, the data block of this class:
+    // a vector, four scalars, two labels and a vector, declared in that
+    // order so that there is no padding between them
+    2*sizeof(vector) + 4*sizeof(scalar) + 2*sizeof(label)
 );
 
 
@@ -54,14 +54,15 @@ Foam::sphParcel::sphParcel
     age_(0),
     liquidTime_(0),
     originId_(-1),
-    airborne_(0)
+    airborne_(0),
+    UEnd_(Zero)
 {
     if (readFields)
     {
         if (is.format() == IOstream::ASCII)
         {
             is  >> U_ >> volume_ >> rho_ >> age_ >> liquidTime_
-                >> originId_ >> airborne_;
+                >> originId_ >> airborne_ >> UEnd_;
         }
         else if (!is.checkLabelSize<>() || !is.checkScalarSize<>())
         {
@@ -75,6 +76,7 @@ Foam::sphParcel::sphParcel
             readRawScalar(is, &liquidTime_);
             readRawLabel(is, &originId_);
             readRawLabel(is, &airborne_);
+            readRawScalar(is, UEnd_.data(), vector::nComponents);
 
             is.endRawRead();
         }
@@ -139,6 +141,7 @@ void Foam::sphParcel::readFields(Cloud<sphParcel>& c)
     for (sphParcel& p : c)
     {
         p.U_ = U[i];
+        p.UEnd_ = U[i];
         p.volume_ = volume[i];
         p.rho_ = rho[i];
         p.age_ = age[i];
@@ -214,7 +217,8 @@ Foam::Ostream& Foam::operator<<(Ostream& os, const sphParcel& p)
             << token::SPACE << p.age_
             << token::SPACE << p.liquidTime_
             << token::SPACE << p.originId_
-            << token::SPACE << p.airborne_;
+            << token::SPACE << p.airborne_
+            << token::SPACE << p.UEnd_;
     }
     else
     {

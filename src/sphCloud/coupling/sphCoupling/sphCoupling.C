@@ -1,0 +1,183 @@
+/*---------------------------------------------------------------------------*\
+  hybridInterFoam: a VOF solver that hands under-resolved liquid to SPH
+  particles. Part of the hybridInterFoam project, built on OpenFOAM v1912.
+\*---------------------------------------------------------------------------*/
+
+#include "sphCoupling.H"
+#include "PstreamReduceOps.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::sphCoupling::sphCoupling
+(
+    volScalarField& alpha,
+    volVectorField& U,
+    const scalar rhoLiquid,
+    const vector& g
+)
+:
+    mesh_(alpha.mesh()),
+    alpha_(alpha),
+    U_(U),
+    rhoLiquid_(rhoLiquid),
+    cloud_(alpha.mesh()),
+    seeding_(),
+    dynamics_(),
+    solutionD_(alpha.mesh().solutionD()),
+    nSeeded_(0),
+    nAbsorbed_(0),
+    nSubSteps_(0),
+    stepOutflow_(0)
+{
+    if (!cloud_.active())
+    {
+        Info<< "Cloud " << cloud_.name() << ": inactive" << nl << endl;
+        return;
+    }
+
+    const dictionary& subModels = cloud_.subModels();
+
+    seeding_ = seedingModel::New(subModels, mesh_);
+
+    dynamics_.reset
+    (
+        new sphMorrisDynamics
+        (
+            subModels.subDict("sphDynamics"),
+            mesh_.nSolutionD(),
+            g
+        )
+    );
+
+    if (mag(cloud_.rho0() - rhoLiquid_) > 1e-6*rhoLiquid_)
+    {
+        WarningInFunction
+            << "constantProperties rho0 " << cloud_.rho0()
+            << " of " << cloud_.dict().objectPath()
+            << " differs from the liquid density " << rhoLiquid_
+            << "; particles carry liquid volume at " << rhoLiquid_ << endl;
+    }
+
+    Info<< "Cloud " << cloud_.name() << ": " << cloud_.nParticles()
+        << " particles, volume " << cloud_.totalVolume() << " m^3" << nl
+        << endl;
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::sphCoupling::advanceParticles(const scalar deltaT)
+{
+    const label n = cloud_.size();
+
+    if (n)
+    {
+        pointField x(n);
+        vectorField u(n);
+        scalarField mass(n);
+        scalarField rho(n);
+
+        label i = 0;
+        for (const sphParcel& p : cloud_)
+        {
+            x[i] = p.position();
+            u[i] = p.U();
+            mass[i] = rhoLiquid_*p.volume();
+            rho[i] = p.rho();
+            ++i;
+        }
+
+        const pointField x0(x);
+
+        nSubSteps_ = dynamics_->advance(deltaT, x, u, mass, rho);
+
+        i = 0;
+        for (sphParcel& p : cloud_)
+        {
+            vector d = x[i] - x0[i];
+            vector uEnd = u[i];
+            for (direction cmpt = 0; cmpt < vector::nComponents; ++cmpt)
+            {
+                if (solutionD_[cmpt] < 0)
+                {
+                    d[cmpt] = 0;
+                    uEnd[cmpt] = 0;
+                }
+            }
+            p.U() = d/deltaT;
+            p.UEnd() = uEnd;
+            p.rho() = rho[i];
+            ++i;
+        }
+    }
+
+    nSubSteps_ = returnReduce(nSubSteps_, maxOp<label>());
+
+    // Collective: processor transfers and the outflow sum
+    stepOutflow_ = cloud_.moveParticles(deltaT, true);
+}
+
+
+void Foam::sphCoupling::seedParticles()
+{
+    IDLList<sphParcel> seeded;
+    scalarField dV(mesh_.nCells(), Zero);
+
+    nSeeded_ = seeding_->seed(alpha_, U_, rhoLiquid_, seeded, dV);
+
+    scalarField& alphaCells = alpha_.primitiveFieldRef();
+    const scalarField& V = mesh_.V();
+    forAll(alphaCells, celli)
+    {
+        if (dV[celli] > 0)
+        {
+            alphaCells[celli] -= dV[celli]/V[celli];
+        }
+    }
+
+    cloud_.addParticles(seeded);
+
+    nSeeded_ = returnReduce(nSeeded_, sumOp<label>());
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::sphCoupling::evolve()
+{
+    nSeeded_ = 0;
+    nAbsorbed_ = 0;
+    nSubSteps_ = 0;
+    stepOutflow_ = 0;
+
+    if (!cloud_.active())
+    {
+        return;
+    }
+
+    advanceParticles(mesh_.time().deltaTValue());
+
+    seedParticles();
+
+    alpha_.correctBoundaryConditions();
+}
+
+
+void Foam::sphCoupling::info() const
+{
+    if (!cloud_.active())
+    {
+        return;
+    }
+
+    Info<< "Cloud " << cloud_.name() << ": particles = "
+        << cloud_.nParticles()
+        << "  seeded = " << nSeeded_
+        << "  absorbed = " << nAbsorbed_
+        << "  SPH sub-steps = " << nSubSteps_
+        << "  volume = " << cloud_.totalVolume()
+        << "  outflow = " << stepOutflow_ << endl;
+}
+
+
+// ************************************************************************* //

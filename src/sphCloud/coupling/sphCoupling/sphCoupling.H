@@ -1,0 +1,185 @@
+/*---------------------------------------------------------------------------*\
+  hybridInterFoam: a VOF solver that hands under-resolved liquid to SPH
+  particles. Part of the hybridInterFoam project, built on OpenFOAM v1912.
+-------------------------------------------------------------------------------
+Class
+    Foam::sphCoupling
+
+Description
+    The exchange between the VOF grid and the SPH cloud over one grid time
+    step, the one object the solver drives.  At the end of each step, after
+    the PIMPLE loop:
+
+    -# SPH: the particles present since the start of the step advance by
+       the step in stable sub-steps (sphMorrisDynamics), then track through
+       the mesh along the same displacement (walls reflect, open patches
+       remove and count the volume as outflow, processor patches transfer)
+       and take the SPH end velocity;
+    -# absorption: particles that fell back into liquid return their
+       volume (and momentum) to alpha (and U) (absorptionModel);
+    -# seeding: under-resolved surface cells hand liquid to new particles
+       (seedingModel); the volume they carry leaves alpha in the same step.
+
+    The volume a parcel carries is its liquid volume at the grid's liquid
+    density and never changes; its SPH density evolves by continuity.  Mass
+    for SPH is rhoLiquid times the volume.  Alpha changes only by exact
+    volume transfers, so the volume ledger stays closed.
+
+    In 2D cases (one cell across, empty patches) SPH acts in the plane of
+    the mesh: the displacement normal to it is zero.
+
+Usage
+    constant/sphCloudProperties (see sphCloud, seedingModel):
+    \verbatim
+    active          true;
+    solution        { restitution 0.5; }
+    constantProperties { rho0 1000; }
+    subModels
+    {
+        seedingModel    underResolvedCell;
+        underResolvedCellCoeffs { gamma 0.3; particleVolume 1e-9; }
+
+        sphDynamics
+        {
+            kernel      cubicSpline;
+            h           1.3e-3;
+            rho0        1000;
+            nu          1e-6;
+            Uref        3;
+        }
+    }
+    \endverbatim
+
+SourceFiles
+    sphCoupling.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sphCoupling_H
+#define sphCoupling_H
+
+#include "sphCloud.H"
+#include "seedingModel.H"
+#include "sphMorrisDynamics.H"
+#include "volFields.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class sphCoupling Declaration
+\*---------------------------------------------------------------------------*/
+
+class sphCoupling
+{
+    // Private Data
+
+        //- The mesh
+        const fvMesh& mesh_;
+
+        //- Liquid volume fraction
+        volScalarField& alpha_;
+
+        //- Velocity
+        volVectorField& U_;
+
+        //- Liquid density of the grid [kg/m^3]
+        const scalar rhoLiquid_;
+
+        //- The particles
+        sphCloud cloud_;
+
+        //- Seeding of under-resolved surface cells
+        autoPtr<seedingModel> seeding_;
+
+        //- SPH dynamics
+        autoPtr<sphMorrisDynamics> dynamics_;
+
+        //- Directions SPH moves in (the mesh's solution directions)
+        Vector<label> solutionD_;
+
+        // Statistics of the last step (all processors)
+
+            label nSeeded_;
+            label nAbsorbed_;
+            label nSubSteps_;
+            scalar stepOutflow_;
+
+
+    // Private Member Functions
+
+        //- Advance the particles by SPH over deltaT and track them
+        void advanceParticles(const scalar deltaT);
+
+        //- Seed particles from the under-resolved surface cells
+        void seedParticles();
+
+        //- No copy construct
+        sphCoupling(const sphCoupling&) = delete;
+
+        //- No copy assignment
+        void operator=(const sphCoupling&) = delete;
+
+
+public:
+
+    // Constructors
+
+        //- Construct for the liquid fraction, velocity, the liquid density
+        //- and gravity, reading constant/sphCloudProperties and the
+        //- particles of the start time
+        sphCoupling
+        (
+            volScalarField& alpha,
+            volVectorField& U,
+            const scalar rhoLiquid,
+            const vector& g
+        );
+
+
+    // Member Functions
+
+        //- The cloud
+        const sphCloud& cloud() const
+        {
+            return cloud_;
+        }
+
+        //- Whether the cloud evolves
+        bool active() const
+        {
+            return cloud_.active();
+        }
+
+        //- Liquid volume carried by the particles, all processors [m^3]
+        scalar particleVolume() const
+        {
+            return cloud_.totalVolume();
+        }
+
+        //- Volume that left through open patches in the last step [m^3]
+        scalar stepOutflow() const
+        {
+            return stepOutflow_;
+        }
+
+        //- One grid time step of exchange: SPH, absorption, seeding.
+        //  Changes alpha (and U); the caller updates what depends on them.
+        void evolve();
+
+        //- One line of the step's figures to Info
+        void info() const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
