@@ -1,0 +1,64 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, built on OpenFOAM v1912.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+\*---------------------------------------------------------------------------*/
+
+#include "noAbsorption.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace absorptionModels
+{
+    defineTypeNameAndDebug(noAbsorption, 0);
+    addToRunTimeSelectionTable(absorptionModel, noAbsorption, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::absorptionModels::noAbsorption::noAbsorption
+(
+    const dictionary& subModels,
+    const fvMesh& mesh
+)
+:
+    absorptionModel(typeName, subModels, mesh)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::absorptionModels::noAbsorption::absorb
+(
+    sphCloud&,
+    volScalarField& alpha,
+    const scalar,
+    scalarField& dVolume,
+    vectorField& dMomentum
+)
+{
+    dVolume.setSize(alpha.size());
+    dVolume = 0;
+    dMomentum.setSize(alpha.size());
+    dMomentum = Zero;
+    return 0;
+}
+
+
+// ************************************************************************* //
