@@ -26,7 +26,7 @@ Description
     - gas:    alpha < airborneAlpha.  The particle is marked airborne and
       its liquidTime is reset to 0;
     - liquid: alpha > alphaAbsorb;
-    - otherwise (gas and liquid, the interface band) nothing is decided
+    - otherwise (neither: the interface band) nothing is decided
       but the time is counted: liquidTime += deltaT whenever the particle
       is not in gas.
     A particle is absorbed when
@@ -47,13 +47,14 @@ Description
     contract.
 
     Defaults: airborneAlpha = alphaAbsorb = 0.5, the alpha = 0.5 level
-    that interFoam's results and the rendering step of the report treat as
-    the free surface, so a particle is airborne as soon as it is on the gas
+    commonly taken as the VOF free surface (the report does not give a
+    level), so a particle is airborne as soon as its cell is on the gas
     side of the surface and lands as soon as it is back on the liquid side;
-    airborneAlpha < alphaAbsorb adds hysteresis.  minAge 0.02 s: a seeded
-    particle moves faster than gamma dx/dt (eq. 1), so it leaves its
-    seeding cell within dt/gamma, i.e. within 0.02 s for gamma >= 0.3 and
-    dt <= 6e-3 s.  maxLiquidTime 0.05 s, a few such steps more: it is
+    airborneAlpha < alphaAbsorb adds hysteresis against particles that
+    flicker across the surface.  minAge 0.02 s: a seeded particle moves
+    faster than gamma dx/dt (eq. 1), so it leaves its seeding cell within
+    dt/gamma, i.e. within 0.02 s for gamma >= 0.3 and dt <= 6e-3 s.
+    maxLiquidTime 0.05 s, a few such steps more: it is
     the bound for particles that rule 1 does not take, those held in the
     interface band (empty with the default thresholds, but not when
     airborneAlpha < alphaAbsorb) and, if minAge is raised above it, the
