@@ -5,7 +5,13 @@ autoPtr<sphCoupling> sphPtr;
 
 if (sphCloud::propertiesExist(mesh))
 {
-    sphPtr.reset(new sphCoupling(alpha1, U, rho1.value(), g.value()));
+    sphPtr.reset
+    (
+        new sphCoupling
+        (
+            alpha1, U, rho, rho1.value(), rho2.value(), g.value()
+        )
+    );
 
     if (!sphPtr->active())
     {

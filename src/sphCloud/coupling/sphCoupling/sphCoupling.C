@@ -12,16 +12,21 @@ Foam::sphCoupling::sphCoupling
 (
     volScalarField& alpha,
     volVectorField& U,
+    const volScalarField& rho,
     const scalar rhoLiquid,
+    const scalar rhoGas,
     const vector& g
 )
 :
     mesh_(alpha.mesh()),
     alpha_(alpha),
     U_(U),
+    rho_(rho),
     rhoLiquid_(rhoLiquid),
+    rhoGas_(rhoGas),
     cloud_(alpha.mesh()),
     seeding_(),
+    absorption_(),
     dynamics_(),
     solutionD_(alpha.mesh().solutionD()),
     nSeeded_(0),
@@ -38,6 +43,7 @@ Foam::sphCoupling::sphCoupling
     const dictionary& subModels = cloud_.subModels();
 
     seeding_ = seedingModel::New(subModels, mesh_);
+    absorption_ = absorptionModel::New(subModels, mesh_);
 
     dynamics_.reset
     (
@@ -118,6 +124,38 @@ void Foam::sphCoupling::advanceParticles(const scalar deltaT)
 }
 
 
+void Foam::sphCoupling::absorbParticles(const scalar deltaT)
+{
+    // The cell densities before the volume comes back
+    const scalarField rho0(rho_.primitiveField());
+    const scalarField& V = mesh_.V();
+
+    scalarField dVolume;
+    vectorField dMomentum;
+
+    nAbsorbed_ = absorption_->absorb
+    (
+        cloud_, alpha_, deltaT, dVolume, dMomentum
+    );
+
+    vectorField& Ucells = U_.primitiveFieldRef();
+    forAll(dVolume, celli)
+    {
+        if (dVolume[celli] > 0)
+        {
+            const scalar rho1 =
+                rho0[celli] + (rhoLiquid_ - rhoGas_)*dVolume[celli]/V[celli];
+
+            Ucells[celli] =
+                (rho0[celli]*V[celli]*Ucells[celli] + dMomentum[celli])
+               /(rho1*V[celli]);
+        }
+    }
+
+    nAbsorbed_ = returnReduce(nAbsorbed_, sumOp<label>());
+}
+
+
 void Foam::sphCoupling::seedParticles()
 {
     IDLList<sphParcel> seeded;
@@ -155,11 +193,16 @@ void Foam::sphCoupling::evolve()
         return;
     }
 
-    advanceParticles(mesh_.time().deltaTValue());
+    const scalar deltaT = mesh_.time().deltaTValue();
+
+    advanceParticles(deltaT);
+
+    absorbParticles(deltaT);
 
     seedParticles();
 
     alpha_.correctBoundaryConditions();
+    U_.correctBoundaryConditions();
 }
 
 

@@ -16,7 +16,9 @@ Description
        remove and count the volume as outflow, processor patches transfer)
        and take the SPH end velocity;
     -# absorption: particles that fell back into liquid return their
-       volume (and momentum) to alpha (and U) (absorptionModel);
+       volume (and momentum) to alpha (and U) (absorptionModel); a cell's
+       velocity takes the returned momentum conservatively,
+       U' = (rho U V + dM)/(rho' V) with rho' the density after;
     -# seeding: under-resolved surface cells hand liquid to new particles
        (seedingModel); the volume they carry leaves alpha in the same step.
 
@@ -39,6 +41,9 @@ Usage
         seedingModel    underResolvedCell;
         underResolvedCellCoeffs { gamma 0.3; particleVolume 1e-9; }
 
+        absorptionModel alphaThreshold;
+        alphaThresholdCoeffs { alphaAbsorb 0.5; maxLiquidTime 0.05; }
+
         sphDynamics
         {
             kernel      cubicSpline;
@@ -60,6 +65,7 @@ SourceFiles
 
 #include "sphCloud.H"
 #include "seedingModel.H"
+#include "absorptionModel.H"
 #include "sphMorrisDynamics.H"
 #include "volFields.H"
 
@@ -85,14 +91,23 @@ class sphCoupling
         //- Velocity
         volVectorField& U_;
 
+        //- Mixture density (as before the exchange)
+        const volScalarField& rho_;
+
         //- Liquid density of the grid [kg/m^3]
         const scalar rhoLiquid_;
+
+        //- Gas density of the grid [kg/m^3]
+        const scalar rhoGas_;
 
         //- The particles
         sphCloud cloud_;
 
         //- Seeding of under-resolved surface cells
         autoPtr<seedingModel> seeding_;
+
+        //- Absorption of particles back into the liquid
+        autoPtr<absorptionModel> absorption_;
 
         //- SPH dynamics
         autoPtr<sphMorrisDynamics> dynamics_;
@@ -113,6 +128,10 @@ class sphCoupling
         //- Advance the particles by SPH over deltaT and track them
         void advanceParticles(const scalar deltaT);
 
+        //- Return particles that fell back into liquid to alpha, and
+        //- their momentum to U
+        void absorbParticles(const scalar deltaT);
+
         //- Seed particles from the under-resolved surface cells
         void seedParticles();
 
@@ -127,14 +146,16 @@ public:
 
     // Constructors
 
-        //- Construct for the liquid fraction, velocity, the liquid density
-        //- and gravity, reading constant/sphCloudProperties and the
-        //- particles of the start time
+        //- Construct for the liquid fraction, velocity, mixture density,
+        //- the liquid and gas densities and gravity, reading
+        //- constant/sphCloudProperties and the particles of the start time
         sphCoupling
         (
             volScalarField& alpha,
             volVectorField& U,
+            const volScalarField& rho,
             const scalar rhoLiquid,
+            const scalar rhoGas,
             const vector& g
         );
 
