@@ -54,7 +54,8 @@ int main(int argc, char *argv[])
     const label nTarget = args.getOrDefault<label>("n", 100000);
     const label nSteps = args.getOrDefault<label>("steps", 20);
 
-    const label nSide = max(label(4), label(std::round(Foam::cbrt(scalar(nTarget)))));
+    const label nSide =
+        max(label(4), label(std::round(Foam::cbrt(scalar(nTarget)))));
     const label n = nSide*nSide*nSide;
 
     const scalar dx = 1e-3;

@@ -105,7 +105,10 @@ int main(int argc, char *argv[])
     const vector g(0, -9.81, 0);
 
     // Uref 2 m/s for the relative motion: c = 20 m/s
-    const sphFluidProperties props(rho0, 1e-6, sphFluidProperties::soundSpeed(2));
+    const sphFluidProperties props
+    (
+        rho0, 1e-6, sphFluidProperties::soundSpeed(2)
+    );
 
     sphMorrisDynamics dynamics("wendlandC2", 3, h, props, g);
 

@@ -17,7 +17,8 @@ Description
     rest between plates at y = 0 and y = L, periodic in x, driven from t = 0
     by a body force F in x. L = 1e-3 m, nu = 1e-6 m^2/s, rho0 = 1000 kg/m^3,
     F = 1e-4 m/s^2, so the peak velocity is v0 = F L^2/(8 nu) = 1.25e-5 m/s
-    and the viscous time L^2/nu = 1 s (/work/shared/data/morris1997_poiseuille.md).
+    and the viscous time L^2/nu = 1 s
+    (/work/shared/data/morris1997_poiseuille.md).
 
     Resolution: nY = 40 particles across the channel (dx = L/40), 12 along
     the periodic length, 3 layers of fixed wall particles (v = 0) on each
@@ -203,7 +204,9 @@ int main(int argc, char *argv[])
         }
         sphBoundaryParticles walls
         (
-            xw, vectorField(xw.size(), Zero), scalarField(xw.size(), rho0*dx*dx),
+            xw,
+            vectorField(xw.size(), Zero),
+            scalarField(xw.size(), rho0*dx*dx),
             rho0
         );
         if (morrisWalls)
