@@ -51,6 +51,37 @@ Foam::FixedList<bool, 3> Foam::sphMorrisDynamics::readPeriodic
 }
 
 
+Foam::word Foam::sphMorrisDynamics::readKernelType
+(
+    const dictionary& dict,
+    const label nDim
+)
+{
+    // Selecting here reports an unknown name against the dictionary
+    sphKernel::New(dict, nDim);
+
+    return dict.get<word>("kernel");
+}
+
+
+Foam::scalar Foam::sphMorrisDynamics::readSmoothingLength
+(
+    const dictionary& dict
+)
+{
+    const scalar h = dict.get<scalar>("h");
+
+    if (!(h > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'h' (smoothing length) must be positive, found " << h
+            << exit(FatalIOError);
+    }
+
+    return h;
+}
+
+
 Foam::boundBox Foam::sphMorrisDynamics::readPeriodicBox
 (
     const dictionary& dict
@@ -208,9 +239,9 @@ Foam::sphMorrisDynamics::sphMorrisDynamics
 :
     sphMorrisDynamics
     (
-        dict.get<word>("kernel"),
+        readKernelType(dict, nDim),
         nDim,
-        dict.get<scalar>("h"),
+        readSmoothingLength(dict),
         sphFluidProperties(dict),
         g,
         dict.getOrDefault<scalar>("skin", 0.1),

@@ -177,6 +177,13 @@ class sphMorrisDynamics
         //- Read the periodic box of a dictionary, if any direction is
         static boundBox readPeriodicBox(const dictionary& dict);
 
+        //- The kernel name of a dictionary, checked against the kernels
+        //  there are (FatalIOError naming the dictionary otherwise)
+        static word readKernelType(const dictionary& dict, const label nDim);
+
+        //- The smoothing length of a dictionary, checked to be positive
+        static scalar readSmoothingLength(const dictionary& dict);
+
         //- Largest acceleration magnitude of the fluid particles, or |g|
         scalar maxAcceleration(const label nFluid) const;
 
