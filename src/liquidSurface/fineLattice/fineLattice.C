@@ -1,0 +1,767 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     | built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM is.
+
+\*---------------------------------------------------------------------------*/
+
+#include "fineLattice.H"
+#include "cellModel.H"
+#include "volPointInterpolation.H"
+#include "zeroGradientFvPatchFields.H"
+#include "DynamicField.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    //- Local hex coordinates (0 or 1) of the corners in OpenFOAM hex order
+    static const label hexA[8] = {0, 1, 1, 0, 0, 1, 1, 0};
+    static const label hexB[8] = {0, 0, 1, 1, 0, 0, 1, 1};
+    static const label hexC[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+
+    //- Volume fractions this close to 0 or 1 count as pure
+    static const scalar pureTol = 1e-8;
+
+    //- Kernel spacing of a particle: its own size or the fine spacing
+    static scalar kernelSpacing
+    (
+        const scalar volume,
+        const scalar cellVolume,
+        const label r,
+        const scalar kernelScale
+    )
+    {
+        return max(kernelScale*cbrt(volume), cbrt(cellVolume)/r);
+    }
+
+    //- Support radius of the quadratic B-spline, in kernel spacings
+    static const scalar kernelSupport = 1.5;
+
+    //- Quadratic B-spline (partition of unity on a unit lattice)
+    static inline scalar bspline2(const scalar q)
+    {
+        const scalar a = mag(q);
+        if (a < 0.5)
+        {
+            return 0.75 - a*a;
+        }
+        if (a < 1.5)
+        {
+            return 0.5*sqr(1.5 - a);
+        }
+        return 0;
+    }
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+bool Foam::fineLattice::hexCorners
+(
+    const label celli,
+    FixedList<label, 8>& c
+) const
+{
+    const cellShape& shape = mesh_.cellShapes()[celli];
+
+    if (shape.model() != cellModel::ref(cellModel::HEX))
+    {
+        return false;
+    }
+
+    forAll(c, m)
+    {
+        c[m] = shape[m];
+    }
+    return true;
+}
+
+
+inline Foam::label Foam::fineLattice::weight
+(
+    const label m,
+    const label i,
+    const label j,
+    const label k
+) const
+{
+    return
+        (hexA[m] ? i : r_ - i)
+       *(hexB[m] ? j : r_ - j)
+       *(hexC[m] ? k : r_ - k);
+}
+
+
+void Foam::fineLattice::cellsInBox
+(
+    const label seed,
+    const boundBox& bb,
+    DynamicList<label>& found,
+    bitSet& visited
+) const
+{
+    const labelListList& cellCells = mesh_.cellCells();
+    const labelListList& cellPoints = mesh_.cellPoints();
+    const pointField& pts = mesh_.points();
+
+    DynamicList<label> front(1, seed);
+    visited.set(seed);
+
+    while (front.size())
+    {
+        const label celli = front.remove();
+        const boundBox cellBb(pts, cellPoints[celli], false);
+
+        if (!bb.overlaps(cellBb))
+        {
+            continue;
+        }
+        found.append(celli);
+
+        for (const label nbr : cellCells[celli])
+        {
+            if (!visited.test(nbr))
+            {
+                visited.set(nbr);
+                front.append(nbr);
+            }
+        }
+    }
+}
+
+
+void Foam::fineLattice::buildNodes()
+{
+    const pointField& pts = mesh_.points();
+    const scalarField& V = mesh_.V();
+    const label n1 = r_ + 1;
+    const scalar r3 = scalar(r_*r_*r_);
+
+    DynamicList<label> refined;
+    DynamicList<label> nonHex;
+    DynamicList<FixedList<label, 8>> corners;
+
+    FixedList<label, 8> c;
+    for (const label celli : active_)
+    {
+        if (hexCorners(celli, c))
+        {
+            refined.append(celli);
+            corners.append(c);
+        }
+        else
+        {
+            nonHex.append(celli);
+        }
+    }
+
+    cells_.transfer(refined);
+    corners_.transfer(corners);
+    nonHexActive_.transfer(nonHex);
+    cellNodes_.setSize(cells_.size());
+
+    HashTable<label, nodeKey, nodeKey::Hash<>> shared
+    (
+        2*cells_.size()*6*n1*n1
+    );
+
+    points_.clear();
+    volumes_.clear();
+
+    FixedList<label, 2> pair;
+    forAll(cells_, ci)
+    {
+        const FixedList<label, 8>& cc = corners_[ci];
+        labelList& ids = cellNodes_[ci];
+        ids.setSize(n1*n1*n1);
+
+        for (label k = 0; k <= r_; ++k)
+        {
+            for (label j = 0; j <= r_; ++j)
+            {
+                for (label i = 0; i <= r_; ++i)
+                {
+                    const label local = i + n1*(j + n1*k);
+                    const bool onBoundary =
+                        i == 0 || i == r_ || j == 0 || j == r_
+                     || k == 0 || k == r_;
+
+                    point x(Zero);
+                    for (label m = 0; m < 8; ++m)
+                    {
+                        x += scalar(weight(m, i, j, k))*pts[cc[m]];
+                    }
+                    x /= r3;
+
+                    if (!onBoundary)
+                    {
+                        ids[local] = points_.size();
+                        points_.append(x);
+                        continue;
+                    }
+
+                    // Sorted (label, weight) pairs of the non-zero weights
+                    nodeKey key(-1);
+                    label nPair = 0;
+                    for (label m = 0; m < 8; ++m)
+                    {
+                        const label w = weight(m, i, j, k);
+                        if (w == 0)
+                        {
+                            continue;
+                        }
+                        pair[0] = cc[m];
+                        pair[1] = w;
+                        label pos = nPair;
+                        while (pos > 0 && key[2*(pos - 1)] > pair[0])
+                        {
+                            key[2*pos] = key[2*(pos - 1)];
+                            key[2*pos + 1] = key[2*(pos - 1) + 1];
+                            --pos;
+                        }
+                        key[2*pos] = pair[0];
+                        key[2*pos + 1] = pair[1];
+                        ++nPair;
+                    }
+
+                    const auto iter = shared.cfind(key);
+                    if (iter.found())
+                    {
+                        ids[local] = *iter;
+                    }
+                    else
+                    {
+                        ids[local] = points_.size();
+                        shared.insert(key, ids[local]);
+                        points_.append(x);
+                    }
+                }
+            }
+        }
+    }
+
+    // Dual volumes: an eighth of each sub-cell to each of its corners
+    volumes_.setSize(points_.size());
+    volumes_ = Zero;
+    forAll(cells_, ci)
+    {
+        const scalar subV = V[cells_[ci]]/r3/8.0;
+        for (label k = 0; k < r_; ++k)
+        {
+            for (label j = 0; j < r_; ++j)
+            {
+                for (label i = 0; i < r_; ++i)
+                {
+                    for (label m = 0; m < 8; ++m)
+                    {
+                        const label n =
+                            node(ci, i + hexA[m], j + hexB[m], k + hexC[m]);
+                        volumes_[n] += subV;
+                    }
+                }
+            }
+        }
+    }
+}
+
+
+void Foam::fineLattice::pointsToNodes
+(
+    const scalarField& pointValues,
+    scalarField& f
+) const
+{
+    const label n1 = r_ + 1;
+    const scalar r3 = scalar(r_*r_*r_);
+
+    f.setSize(points_.size());
+
+    forAll(cells_, ci)
+    {
+        const FixedList<label, 8>& cc = corners_[ci];
+        const labelList& ids = cellNodes_[ci];
+
+        for (label k = 0; k <= r_; ++k)
+        {
+            for (label j = 0; j <= r_; ++j)
+            {
+                for (label i = 0; i <= r_; ++i)
+                {
+                    scalar v = 0;
+                    for (label m = 0; m < 8; ++m)
+                    {
+                        v += weight(m, i, j, k)*pointValues[cc[m]];
+                    }
+                    f[ids[i + n1*(j + n1*k)]] = v/r3;
+                }
+            }
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::fineLattice::fineLattice
+(
+    const fvMesh& mesh,
+    const label refinement,
+    const volScalarField& alpha,
+    const UList<point>& particlePositions,
+    const labelUList& particleCell,
+    const scalarField& particleVolumes,
+    const scalar kernelScale
+)
+:
+    mesh_(mesh),
+    r_(refinement),
+    active_(mesh.nCells()),
+    nonHexActive_(),
+    cells_(),
+    corners_(),
+    cellNodes_(),
+    points_(),
+    volumes_(),
+    gridFraction_(),
+    particleFraction_(),
+    conservationError_(0),
+    nLostParticles_(0)
+{
+    if (r_ < 1)
+    {
+        FatalErrorInFunction
+            << "refinement " << r_ << " is below 1" << exit(FatalError);
+    }
+
+    // Interface cells: mixed, or a point neighbour differs
+    const tmp<pointScalarField> tpAlpha =
+        volPointInterpolation::New(mesh_).interpolate(alpha);
+    const scalarField& pAlpha = tpAlpha().primitiveField();
+    const labelListList& cellPoints = mesh_.cellPoints();
+
+    forAll(alpha, celli)
+    {
+        const scalar a = alpha[celli];
+        bool mixed = a > pureTol && a < 1 - pureTol;
+
+        for (const label pointi : cellPoints[celli])
+        {
+            if (mixed)
+            {
+                break;
+            }
+            mixed = mag(pAlpha[pointi] - a) > pureTol;
+        }
+
+        if (mixed)
+        {
+            active_.set(celli);
+        }
+    }
+
+    // Cells within reach of a particle kernel
+    bitSet particleCells(mesh_.nCells());
+    bitSet visited(mesh_.nCells());
+    DynamicList<label> found;
+    forAll(particlePositions, parti)
+    {
+        const label celli = particleCell[parti];
+        if (celli < 0)
+        {
+            continue;
+        }
+        const point& x = particlePositions[parti];
+        const scalar sp = kernelSpacing
+        (
+            particleVolumes[parti], mesh_.V()[celli], r_, kernelScale
+        );
+        const scalar H = kernelSupport*sp;
+
+        found.clear();
+        cellsInBox(celli, boundBox(x - vector::uniform(H), x + H*vector::one),
+            found, visited);
+
+        for (const label c : found)
+        {
+            particleCells.set(c);
+        }
+        visited.reset();
+    }
+
+    // Particle cells and one layer of point neighbours around them, so the
+    // particle liquid stays clear of the unrefined cells
+    const labelListList& pointCells = mesh_.pointCells();
+    for (const label celli : particleCells)
+    {
+        for (const label pointi : cellPoints[celli])
+        {
+            for (const label nbr : pointCells[pointi])
+            {
+                active_.set(nbr);
+            }
+        }
+    }
+
+    buildNodes();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::fineLattice::interpolate(const volScalarField& alpha)
+{
+    const scalarField P
+    (
+        volPointInterpolation::New(mesh_).interpolate(alpha)()
+       .primitiveField()
+    );
+    pointsToNodes(P, gridFraction_);
+
+    // Conservation of the fine field (dual-volume integral) over the
+    // refined cells, relative to their liquid volume
+    const scalarField& V = mesh_.V();
+    scalar liquid = 0;
+    for (const label celli : cells_)
+    {
+        liquid += alpha[celli]*V[celli];
+    }
+    const scalar fine = sum(gridFraction_*volumes_);
+    conservationError_ = (fine - liquid)/max(liquid, VSMALL);
+}
+
+
+void Foam::fineLattice::splat
+(
+    const UList<point>& particlePositions,
+    const labelUList& particleCells,
+    const scalarField& particleVolumes,
+    const scalar kernelScale
+)
+{
+    particleFraction_.setSize(points_.size());
+    particleFraction_ = Zero;
+    nLostParticles_ = 0;
+
+    labelList refinedIndex(mesh_.nCells(), -1);
+    forAll(cells_, ci)
+    {
+        refinedIndex[cells_[ci]] = ci;
+    }
+
+    labelList stamp(points_.size(), -1);
+    bitSet visited(mesh_.nCells());
+    DynamicList<label> found;
+    DynamicList<label> nodes;
+    DynamicList<scalar> weights;
+
+    forAll(particlePositions, parti)
+    {
+        const label celli = particleCells[parti];
+        if (celli < 0)
+        {
+            ++nLostParticles_;
+            continue;
+        }
+        const point& x = particlePositions[parti];
+        const scalar sp = kernelSpacing
+        (
+            particleVolumes[parti], mesh_.V()[celli], r_, kernelScale
+        );
+        const scalar H = kernelSupport*sp;
+
+        found.clear();
+        cellsInBox(celli, boundBox(x - vector::uniform(H), x + H*vector::one),
+            found, visited);
+        visited.reset();
+
+        nodes.clear();
+        weights.clear();
+        scalar sumWV = 0;
+        for (const label c : found)
+        {
+            const label ci = refinedIndex[c];
+            if (ci < 0)
+            {
+                continue;
+            }
+            for (const label n : cellNodes_[ci])
+            {
+                if (stamp[n] == parti)
+                {
+                    continue;
+                }
+                stamp[n] = parti;
+
+                const vector d = (points_[n] - x)/sp;
+                const scalar w =
+                    bspline2(d.x())*bspline2(d.y())*bspline2(d.z());
+                if (w > 0)
+                {
+                    nodes.append(n);
+                    weights.append(w);
+                    sumWV += w*volumes_[n];
+                }
+            }
+        }
+
+        if (sumWV <= 0)
+        {
+            ++nLostParticles_;
+            continue;
+        }
+
+        const scalar scale = particleVolumes[parti]/sumWV;
+        forAll(nodes, i)
+        {
+            particleFraction_[nodes[i]] += scale*weights[i];
+        }
+    }
+}
+
+
+Foam::scalar Foam::fineLattice::sample
+(
+    const label ci,
+    const scalarField& f,
+    const scalar x,
+    const scalar y,
+    const scalar z
+) const
+{
+    const label a = min(label(x*r_), r_ - 1);
+    const label b = min(label(y*r_), r_ - 1);
+    const label c = min(label(z*r_), r_ - 1);
+    const scalar tx = x*r_ - a;
+    const scalar ty = y*r_ - b;
+    const scalar tz = z*r_ - c;
+
+    scalar v = 0;
+    for (label m = 0; m < 8; ++m)
+    {
+        v +=
+            (hexA[m] ? tx : 1 - tx)
+           *(hexB[m] ? ty : 1 - ty)
+           *(hexC[m] ? tz : 1 - tz)
+           *f[node(ci, a + hexA[m], b + hexB[m], c + hexC[m])];
+    }
+    return v;
+}
+
+
+Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
+(
+    const volScalarField& alpha,
+    const bool matchVolume
+) const
+{
+    const label nNodes = points_.size();
+    const scalarField fp
+    (
+        particleFraction_.size() ? particleFraction_ : scalarField(nNodes, 0)
+    );
+
+    const labelListList& pointCells = mesh_.pointCells();
+    const scalarField& V = mesh_.V();
+    const label nPoints = mesh_.nPoints();
+    const scalar r3 = scalar(r_*r_*r_);
+
+    labelList refinedIndex(mesh_.nCells(), -1);
+    forAll(cells_, ci)
+    {
+        refinedIndex[cells_[ci]] = ci;
+    }
+
+    // Liquid volume of each refined cell: grid plus splatted particles
+    scalarField liquid(cells_.size());
+    volScalarField alphaTotal("alphaTotal", alpha);
+    forAll(cells_, ci)
+    {
+        scalar particleV = 0;
+        for (label k = 0; k < r_; ++k)
+        {
+            for (label j = 0; j < r_; ++j)
+            {
+                for (label i = 0; i < r_; ++i)
+                {
+                    for (label m = 0; m < 8; ++m)
+                    {
+                        particleV += fp
+                        [
+                            node(ci, i + hexA[m], j + hexB[m], k + hexC[m])
+                        ];
+                    }
+                }
+            }
+        }
+        const label celli = cells_[ci];
+        liquid[ci] =
+            min(alpha[celli]*V[celli] + particleV*V[celli]/r3/8.0, V[celli]);
+        alphaTotal[celli] = liquid[ci]/V[celli];
+    }
+    alphaTotal.correctBoundaryConditions();
+
+    // The particles predominate: their own fraction is kept and the grid
+    // interpolant of all the liquid (grid plus particles, so the two meet
+    // without a gap) fills in wherever it is higher
+    tmp<scalarField> tf(new scalarField());
+    scalarField& f = tf.ref();
+    {
+        const volPointInterpolation& vpi = volPointInterpolation::New(mesh_);
+        const scalarField Ptotal
+        (
+            vpi.interpolate(alphaTotal)().primitiveField()
+        );
+        const scalarField Pgrid(vpi.interpolate(alpha)().primitiveField());
+
+        // Presence of grid liquid around each point
+        scalarField share(nPoints, Zero);
+        forAll(share, pointi)
+        {
+            if (Pgrid[pointi] > pureTol)
+            {
+                share[pointi] = 1;
+            }
+        }
+
+        scalarField gTotal;
+        scalarField gShare;
+        pointsToNodes(Ptotal, gTotal);
+        pointsToNodes(share, gShare);
+        f.setSize(nNodes);
+        forAll(f, n)
+        {
+            f[n] = min(fp[n] + gShare[n]*max(gTotal[n] - fp[n], 0), 1);
+        }
+    }
+
+    if (!matchVolume || cells_.empty())
+    {
+        return tf;
+    }
+
+    // Per point: the level theta at which the field encloses the liquid of
+    // the cells around the point (bisection on ns^3 samples per
+    // cell), for the points whose cells the 0.5 level passes through
+    const label ns = max(label(6), r_);
+    const label ns3 = ns*ns*ns;
+    DynamicList<scalar> values;
+    DynamicList<scalar> weights;
+
+    scalarField shift(nPoints, Zero);
+    bitSet done(nPoints);
+
+    forAll(cells_, ci)
+    {
+        for (const label pointi : corners_[ci])
+        {
+            if (done.test(pointi))
+            {
+                continue;
+            }
+            done.set(pointi);
+
+            bool allRefined = true;
+            for (const label celli : pointCells[pointi])
+            {
+                allRefined = allRefined && refinedIndex[celli] >= 0;
+            }
+            if (!allRefined)
+            {
+                continue;
+            }
+
+            values.clear();
+            weights.clear();
+            scalar target = 0;
+            scalar fMin = GREAT;
+            scalar fMax = -GREAT;
+            for (const label celli : pointCells[pointi])
+            {
+                const label cj = refinedIndex[celli];
+                target += liquid[cj];
+                const scalar w = V[celli]/ns3;
+                for (label k = 0; k < ns; ++k)
+                {
+                    for (label j = 0; j < ns; ++j)
+                    {
+                        for (label i = 0; i < ns; ++i)
+                        {
+                            const scalar v = sample
+                            (
+                                cj, f,
+                                (i + 0.5)/ns, (j + 0.5)/ns, (k + 0.5)/ns
+                            );
+                            values.append(v);
+                            weights.append(w);
+                            fMin = min(fMin, v);
+                            fMax = max(fMax, v);
+                        }
+                    }
+                }
+            }
+            if (fMin >= 0.5 || fMax <= 0.5)
+            {
+                continue;
+            }
+
+            // Bisection on the volume above theta, every sample spread
+            // uniformly over one sample step of the field's range (exact
+            // for a field linear across the patch of 2 ns samples)
+            const scalar eps = max(fMax - fMin, SMALL)/(2*ns);
+            scalar t0 = fMin - eps;
+            scalar t1 = fMax + eps;
+            for (label iter = 0; iter < 40; ++iter)
+            {
+                const scalar t = 0.5*(t0 + t1);
+                scalar above = 0;
+                forAll(values, si)
+                {
+                    above +=
+                        weights[si]
+                       *min(max(0.5 + (values[si] - t)/eps, 0), 1);
+                }
+                if (above > target)
+                {
+                    t0 = t;
+                }
+                else
+                {
+                    t1 = t;
+                }
+            }
+            const scalar theta = 0.5*(t0 + t1);
+
+            shift[pointi] = min(max(0.5 - theta, -1), 1);
+        }
+    }
+
+    scalarField nodeShift;
+    pointsToNodes(shift, nodeShift);
+    forAll(f, n)
+    {
+        f[n] = min(max(f[n] + nodeShift[n], 0), 1);
+    }
+
+    return tf;
+}
+
+
+Foam::scalar Foam::fineLattice::particleVolume() const
+{
+    scalar s = 0;
+    forAll(particleFraction_, n)
+    {
+        s += particleFraction_[n]*volumes_[n];
+    }
+    return s;
+}
+
+
+// ************************************************************************* //

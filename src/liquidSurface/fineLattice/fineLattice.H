@@ -1,0 +1,331 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     | built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM is.
+
+Class
+    Foam::fineLattice
+
+Description
+    Sparse fine lattice of volume fractions over the active hexahedral cells
+    of a mesh: steps 1 and 2 of the three-step liquid surface (interpolate
+    the grid volume fraction, convert particle volumes to volume fractions).
+
+    Sparse block structure: every active hex cell carries an (r+1)^3 block
+    of fine nodes at the corners of its r^3 sub-cells, in the cell's own
+    trilinear coordinates.  Nodes on cell faces, edges and points are shared
+    with the neighbour cells through a key made of the coarse point labels
+    and their integer trilinear weights, so the blocks join without cracks
+    on any hex mesh (graded, multi-block, any cell orientation).  Memory and
+    work scale with the number of active cells, not with a bounding box.
+
+    A cell is active when its volume fraction is mixed, when any of its
+    corner values (volPointInterpolation of alpha) differs from its own
+    value (a point neighbour differs), or when it overlaps the support of a
+    particle kernel or is a point neighbour of such a cell.  Every other
+    cell has a constant fine field equal to its coarse value, so no surface
+    can pass through it and nothing is done there.  Non-hex cells are not
+    refined: they keep the coarse value, are counted and reported.
+
+    Step 1, grid fractions: the fine field is the trilinear interpolant, in
+    each hex cell, of the volPointInterpolation of alpha.  It is continuous
+    (no staircase), a convex average of the cells around (monotone: no new
+    over- or undershoots) and, on uniform meshes, exactly conservative (its
+    dual-volume integral equals the coarse liquid volume); its 0.5 level is
+    exact for a plane interface normal to a grid direction.
+
+    Step 2, particles: each particle's volume is splatted with a tensor
+    quadratic B-spline kernel of spacing s = max(kernelScale V^(1/3), h)
+    (h: fine spacing of its cell; support 1.5 s; a partition of unity on a
+    particle lattice of spacing s, so packed particles give a flat 1) and
+    normalised per particle with the node dual volumes: sum(phi_n V_n)
+    equals the particle volume to round-off.
+
+    Combination, the particles predominating: with alphaTotal the cell
+    liquid fraction of grid plus splatted particles and g_total its
+    trilinear point interpolant,
+    \verbatim
+        f = min(1, phi_p + w max(g_total - phi_p, 0))
+    \endverbatim
+    where w (trilinear of 0/1 point values) marks points next to grid
+    liquid.  So f >= phi_p everywhere: the particle fraction is never
+    lowered by the grid, and away from grid liquid the surface is the
+    particles' own.  Where grid and particle liquid meet, g_total (built
+    from their sum, so it has no gap between the blurred grid edge and the
+    sharper particle edge) fills in; f equals the grid interpolant where
+    there are no particles.
+
+    Volume matching (optional, default on): any smooth field's 0.5 level
+    lies inside a curved liquid by about sigma^2/R (sigma the smoothing
+    width, R the radius): several per cent of the volume at 4 cells per
+    radius, for the grid part and for the particle kernels alike.  Every
+    point whose surrounding cells the 0.5 level passes through therefore
+    finds the level theta at which the combined field encloses exactly the
+    liquid of those cells (grid plus splatted particles; bisection on 6^3
+    trilinear samples per cell), and the field is shifted
+    by the trilinear offset 0.5 - theta and kept in [0, 1].  The 0.5 level
+    then encloses the liquid around every point and stays continuous; the
+    point patch also takes in the kernel tails next to the surface.  Points
+    that touch unrefined cells get no offset, so the blocks agree with the
+    constant fields of the unrefined cells next to them.
+
+Usage
+    \verbatim
+    fineLattice lattice(mesh, 4, alpha, positions, cells, volumes, 1.0);
+    lattice.interpolate(alpha);
+    lattice.splat(positions, cells, volumes, 1.0);
+    tmp<scalarField> f = lattice.fraction(alpha, true);
+    \endverbatim
+
+SourceFiles
+    fineLattice.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef fineLattice_H
+#define fineLattice_H
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "bitSet.H"
+#include "FixedList.H"
+#include "HashTable.H"
+#include "DynamicField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class fineLattice Declaration
+\*---------------------------------------------------------------------------*/
+
+class fineLattice
+{
+public:
+
+    //- Key of a fine node shared between cells: up to four
+    //  (coarse point label, integer weight) pairs sorted by label
+    typedef FixedList<label, 8> nodeKey;
+
+
+private:
+
+    // Private Data
+
+        //- The coarse mesh
+        const fvMesh& mesh_;
+
+        //- Refinement factor (fine sub-cells per cell edge)
+        const label r_;
+
+        //- Active cells (refined)
+        bitSet active_;
+
+        //- Active cells that could not be refined (not hexahedra)
+        labelList nonHexActive_;
+
+        //- Refined cells, in order
+        labelList cells_;
+
+        //- Per refined cell: the 8 corner point labels in hex order
+        List<FixedList<label, 8>> corners_;
+
+        //- Per refined cell: its (r+1)^3 node ids, i fastest
+        labelListList cellNodes_;
+
+        //- Node positions
+        DynamicField<point> points_;
+
+        //- Node dual volumes
+        DynamicField<scalar> volumes_;
+
+        //- Fine fraction from the grid (step 1)
+        scalarField gridFraction_;
+
+        //- Fine fraction from the particles (step 2)
+        scalarField particleFraction_;
+
+        //- Relative difference of the fine grid liquid volume from the
+        //  coarse one over the refined cells
+        scalar conservationError_;
+
+        //- Particles lost (outside the mesh or no hex cell in reach)
+        label nLostParticles_;
+
+
+    // Private Member Functions
+
+        //- Corner point labels of a hex cell in hex order, false if not hex
+        bool hexCorners(const label celli, FixedList<label, 8>& c) const;
+
+        //- Integer trilinear weight of corner m at local node (i, j, k)
+        inline label weight
+        (
+            const label m,
+            const label i,
+            const label j,
+            const label k
+        ) const;
+
+        //- Cells whose bounding box overlaps a box, walking from a seed
+        void cellsInBox
+        (
+            const label seed,
+            const boundBox& bb,
+            DynamicList<label>& found,
+            bitSet& visited
+        ) const;
+
+        //- Build nodes (ids, positions, dual volumes) of the active cells
+        void buildNodes();
+
+        //- Trilinear sample of a node field at local coordinates of the
+        //  refined cell ci
+        scalar sample
+        (
+            const label ci,
+            const scalarField& f,
+            const scalar x,
+            const scalar y,
+            const scalar z
+        ) const;
+
+        //- Evaluate point values trilinearly on the nodes
+        void pointsToNodes(const scalarField& pointValues, scalarField& f)
+            const;
+
+
+public:
+
+    // Constructors
+
+        //- Select active cells and build the lattice.
+        //  Kernel half-widths are computed from the particle volumes.
+        fineLattice
+        (
+            const fvMesh& mesh,
+            const label refinement,
+            const volScalarField& alpha,
+            const UList<point>& particlePositions,
+            const labelUList& particleCells,
+            const scalarField& particleVolumes,
+            const scalar kernelScale
+        );
+
+
+    // Member Functions
+
+        // Steps
+
+            //- Step 1: interpolate the grid volume fraction
+            void interpolate(const volScalarField& alpha);
+
+            //- Step 2: splat the particle volumes
+            void splat
+            (
+                const UList<point>& particlePositions,
+                const labelUList& particleCells,
+                const scalarField& particleVolumes,
+                const scalar kernelScale
+            );
+
+            //- Combined fraction, the particles predominating, optionally
+            //  with the level offset that matches the liquid per cell
+            tmp<scalarField> fraction
+            (
+                const volScalarField& alpha,
+                const bool matchVolume
+            ) const;
+
+
+        // Access
+
+            label refinement() const
+            {
+                return r_;
+            }
+
+            const bitSet& activeCells() const
+            {
+                return active_;
+            }
+
+            const labelList& nonHexActiveCells() const
+            {
+                return nonHexActive_;
+            }
+
+            const labelList& cells() const
+            {
+                return cells_;
+            }
+
+            const labelListList& cellNodes() const
+            {
+                return cellNodes_;
+            }
+
+            const pointField& points() const
+            {
+                return points_;
+            }
+
+            const scalarField& volumes() const
+            {
+                return volumes_;
+            }
+
+            const scalarField& gridFraction() const
+            {
+                return gridFraction_;
+            }
+
+            const scalarField& particleFraction() const
+            {
+                return particleFraction_;
+            }
+
+            scalar conservationError() const
+            {
+                return conservationError_;
+            }
+
+            label nLostParticles() const
+            {
+                return nLostParticles_;
+            }
+
+            //- Node id in the block of cell index i (into cells())
+            label node
+            (
+                const label i,
+                const label a,
+                const label b,
+                const label c
+            ) const
+            {
+                return cellNodes_[i][a + (r_ + 1)*(b + (r_ + 1)*c)];
+            }
+
+            //- Sum of the particle fractions times node volumes
+            scalar particleVolume() const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,442 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     | built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM is.
+
+\*---------------------------------------------------------------------------*/
+
+#include "latticeIsoSurface.H"
+#include "EdgeMap.H"
+#include "DynamicField.H"
+#include "foamVtkSurfaceWriter.H"
+#include "foamVtkOutput.H"
+#include "OFstream.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    //- Corner offsets of a cube in hex order
+    static const label cubeA[8] = {0, 1, 1, 0, 0, 1, 1, 0};
+    static const label cubeB[8] = {0, 0, 1, 1, 0, 0, 1, 1};
+    static const label cubeC[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+
+    //- Faces of a cube (corner indices, cyclic)
+    static const label cubeFaces[6][4] =
+    {
+        {0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+        {2, 3, 7, 6}, {0, 4, 7, 3}, {1, 2, 6, 5}
+    };
+
+    //- A tetrahedron vertex: global id, position, value
+    struct tetVertex
+    {
+        label id;
+        point x;
+        scalar v;
+    };
+
+    //- Marching tetrahedra with shared crossing points
+    class tetCutter
+    {
+        const scalar iso_;
+        EdgeMap<label> cuts_;
+        DynamicField<point> points_;
+        DynamicList<face> faces_;
+
+        label cut(const tetVertex& in, const tetVertex& out)
+        {
+            const edge e(in.id, out.id);
+            const auto iter = cuts_.cfind(e);
+            if (iter.found())
+            {
+                return *iter;
+            }
+            const scalar t = (iso_ - out.v)/(in.v - out.v);
+            const label pointi = points_.size();
+            points_.append(out.x + t*(in.x - out.x));
+            cuts_.insert(e, pointi);
+            return pointi;
+        }
+
+        void addTri(label a, label b, label c, const vector& outward)
+        {
+            const vector n =
+                (points_[b] - points_[a]) ^ (points_[c] - points_[a]);
+            if ((n & outward) < 0)
+            {
+                std::swap(b, c);
+            }
+            faces_.append(face{a, b, c});
+        }
+
+    public:
+
+        explicit tetCutter(const scalar iso)
+        :
+            iso_(iso),
+            cuts_(),
+            points_(),
+            faces_()
+        {}
+
+        void march(const tetVertex* v[4])
+        {
+            label in[4], out[4];
+            label nIn = 0, nOut = 0;
+            point xIn(Zero), xOut(Zero);
+            for (label i = 0; i < 4; ++i)
+            {
+                if (v[i]->v > iso_)
+                {
+                    in[nIn++] = i;
+                    xIn += v[i]->x;
+                }
+                else
+                {
+                    out[nOut++] = i;
+                    xOut += v[i]->x;
+                }
+            }
+            if (nIn == 0 || nOut == 0)
+            {
+                return;
+            }
+            const vector outward = xOut/nOut - xIn/nIn;
+
+            if (nIn == 1)
+            {
+                const tetVertex& a = *v[in[0]];
+                addTri
+                (
+                    cut(a, *v[out[0]]), cut(a, *v[out[1]]),
+                    cut(a, *v[out[2]]), outward
+                );
+            }
+            else if (nOut == 1)
+            {
+                const tetVertex& d = *v[out[0]];
+                addTri
+                (
+                    cut(*v[in[0]], d), cut(*v[in[1]], d),
+                    cut(*v[in[2]], d), outward
+                );
+            }
+            else
+            {
+                // Quad a-c, a-d, b-d, b-c (a, b inside; c, d outside)
+                const tetVertex& a = *v[in[0]];
+                const tetVertex& b = *v[in[1]];
+                const tetVertex& c = *v[out[0]];
+                const tetVertex& d = *v[out[1]];
+                const label p0 = cut(a, c);
+                const label p1 = cut(a, d);
+                const label p2 = cut(b, d);
+                const label p3 = cut(b, c);
+                addTri(p0, p1, p2, outward);
+                addTri(p0, p2, p3, outward);
+            }
+        }
+
+        void transfer(pointField& pts, faceList& fcs)
+        {
+            pts.transfer(points_);
+            fcs.transfer(faces_);
+        }
+    };
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::latticeIsoSurface::latticeIsoSurface
+(
+    const fineLattice& lattice,
+    const scalarField& f,
+    const scalar iso
+)
+:
+    points_(),
+    faces_(),
+    faceNormals_(),
+    pointNormals_()
+{
+    const label r = lattice.refinement();
+    const pointField& nodePoints = lattice.points();
+    const label nNodes = nodePoints.size();
+
+    tetCutter cutter(iso);
+    label nCentres = 0;
+
+    tetVertex corner[8];
+    tetVertex centre;
+    const tetVertex* tet[4];
+
+    forAll(lattice.cells(), ci)
+    {
+        for (label k = 0; k < r; ++k)
+        {
+            for (label j = 0; j < r; ++j)
+            {
+                for (label i = 0; i < r; ++i)
+                {
+                    label nIn = 0;
+                    for (label m = 0; m < 8; ++m)
+                    {
+                        const label n = lattice.node
+                        (
+                            ci, i + cubeA[m], j + cubeB[m], k + cubeC[m]
+                        );
+                        corner[m].id = n;
+                        corner[m].x = nodePoints[n];
+                        corner[m].v =
+                            mag(f[n] - iso) < 1e-10 ? iso - 1e-10 : f[n];
+                        if (corner[m].v > iso)
+                        {
+                            ++nIn;
+                        }
+                    }
+                    if (nIn == 0 || nIn == 8)
+                    {
+                        continue;
+                    }
+
+                    centre.id = nNodes + nCentres++;
+                    centre.x = Zero;
+                    centre.v = 0;
+                    for (label m = 0; m < 8; ++m)
+                    {
+                        centre.x += corner[m].x;
+                        centre.v += corner[m].v;
+                    }
+                    centre.x /= 8.0;
+                    centre.v /= 8.0;
+                    if (mag(centre.v - iso) < 1e-10)
+                    {
+                        centre.v = iso - 1e-10;
+                    }
+
+                    for (const auto& fc : cubeFaces)
+                    {
+                        // Cut the face along the diagonal through the
+                        // corner with the lowest node id
+                        label s = 0;
+                        for (label q = 1; q < 4; ++q)
+                        {
+                            if (corner[fc[q]].id < corner[fc[s]].id)
+                            {
+                                s = q;
+                            }
+                        }
+                        const tetVertex& a = corner[fc[s]];
+                        const tetVertex& b = corner[fc[(s + 1) % 4]];
+                        const tetVertex& c = corner[fc[(s + 2) % 4]];
+                        const tetVertex& d = corner[fc[(s + 3) % 4]];
+
+                        tet[0] = &centre;
+                        tet[1] = &a;
+                        tet[2] = &b;
+                        tet[3] = &c;
+                        cutter.march(tet);
+
+                        tet[2] = &c;
+                        tet[3] = &d;
+                        cutter.march(tet);
+                    }
+                }
+            }
+        }
+    }
+
+    cutter.transfer(points_, faces_);
+
+    faceNormals_.setSize(faces_.size());
+    pointNormals_.setSize(points_.size());
+    pointNormals_ = Zero;
+    forAll(faces_, facei)
+    {
+        const face& tri = faces_[facei];
+        const vector a = 0.5*tri.areaNormal(points_);
+        faceNormals_[facei] = a/max(mag(a), VSMALL);
+        for (const label pointi : tri)
+        {
+            pointNormals_[pointi] += a;
+        }
+    }
+    pointNormals_ /= max(mag(pointNormals_), VSMALL);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::latticeIsoSurface::volume() const
+{
+    scalar v = 0;
+    for (const face& tri : faces_)
+    {
+        v += points_[tri[0]] & (points_[tri[1]] ^ points_[tri[2]]);
+    }
+    return v/6.0;
+}
+
+
+Foam::scalar Foam::latticeIsoSurface::area() const
+{
+    scalar a = 0;
+    for (const face& tri : faces_)
+    {
+        a += tri.mag(points_);
+    }
+    return a;
+}
+
+
+Foam::label Foam::latticeIsoSurface::nBadEdges() const
+{
+    // Per edge: number of uses and the sum of the orientations
+    EdgeMap<labelPair> uses(3*faces_.size());
+    for (const face& tri : faces_)
+    {
+        forAll(tri, i)
+        {
+            const label a = tri[i];
+            const label b = tri.nextLabel(i);
+            labelPair& u = uses(edge(a, b), labelPair(0, 0));
+            ++u.first();
+            u.second() += (a < b ? 1 : -1);
+        }
+    }
+
+    label nBad = 0;
+    forAllConstIters(uses, iter)
+    {
+        if (iter().first() != 2 || iter().second() != 0)
+        {
+            ++nBad;
+        }
+    }
+    return nBad;
+}
+
+
+void Foam::latticeIsoSurface::write
+(
+    const fileName& file,
+    const instant& inst
+) const
+{
+    vtk::surfaceWriter writer
+    (
+        points_,
+        faces_,
+        vtk::formatType::INLINE_BASE64,
+        file,
+        false
+    );
+    writer.setTime(inst);
+    writer.writeTimeValue();
+    writer.writeGeometry();
+
+    writer.beginCellData(1);
+    writer.write("Normals", faceNormals_);
+
+    writer.beginPointData(1);
+    writer.write("Normals", pointNormals_);
+
+    writer.close();
+}
+
+
+void Foam::latticeIsoSurface::writeVtu(const fileName& file) const
+{
+    const label nPoints = points_.size();
+    const label nFaces = faces_.size();
+
+    OFstream os(file);
+    autoPtr<vtk::formatter> fmtPtr =
+        vtk::newFormatter(os.stdStream(), vtk::formatType::INLINE_BASE64);
+    vtk::formatter& fmt = fmtPtr();
+
+    fmt.xmlHeader()
+        .beginVTKFile<vtk::fileTag::UNSTRUCTURED_GRID>();
+    fmt.tag
+    (
+        vtk::fileTag::PIECE,
+        vtk::fileAttr::NUMBER_OF_POINTS, nPoints,
+        vtk::fileAttr::NUMBER_OF_CELLS, nFaces
+    );
+
+    // Points
+    fmt.tag(vtk::fileTag::POINTS)
+        .beginDataArray<float, 3>(vtk::dataArrayAttr::POINTS);
+    fmt.writeSize(vtk::sizeofData<float, 3>(nPoints));
+    vtk::writeList(fmt, points_);
+    fmt.flush();
+    fmt.endDataArray();
+    fmt.endTag(vtk::fileTag::POINTS);
+
+    // Triangles
+    labelList connectivity(3*nFaces);
+    labelList offsets(nFaces);
+    List<uint8_t> types(nFaces, uint8_t(vtk::cellType::VTK_TRIANGLE));
+    forAll(faces_, facei)
+    {
+        for (label i = 0; i < 3; ++i)
+        {
+            connectivity[3*facei + i] = faces_[facei][i];
+        }
+        offsets[facei] = 3*(facei + 1);
+    }
+
+    fmt.tag(vtk::fileTag::CELLS);
+
+    fmt.beginDataArray<label>(vtk::dataArrayAttr::CONNECTIVITY);
+    fmt.writeSize(vtk::sizeofData<label>(connectivity.size()));
+    vtk::writeList(fmt, connectivity);
+    fmt.flush();
+    fmt.endDataArray();
+
+    fmt.beginDataArray<label>(vtk::dataArrayAttr::OFFSETS);
+    fmt.writeSize(vtk::sizeofData<label>(nFaces));
+    vtk::writeList(fmt, offsets);
+    fmt.flush();
+    fmt.endDataArray();
+
+    fmt.beginDataArray<uint8_t>(vtk::dataArrayAttr::TYPES);
+    fmt.writeSize(vtk::sizeofData<uint8_t>(nFaces));
+    vtk::writeList(fmt, types);
+    fmt.flush();
+    fmt.endDataArray();
+
+    fmt.endTag(vtk::fileTag::CELLS);
+
+    // Normals
+    fmt.tag(vtk::fileTag::POINT_DATA);
+    fmt.beginDataArray<float, 3>("Normals");
+    fmt.writeSize(vtk::sizeofData<float, 3>(nPoints));
+    vtk::writeList(fmt, pointNormals_);
+    fmt.flush();
+    fmt.endDataArray();
+    fmt.endTag(vtk::fileTag::POINT_DATA);
+
+    fmt.tag(vtk::fileTag::CELL_DATA);
+    fmt.beginDataArray<float, 3>("Normals");
+    fmt.writeSize(vtk::sizeofData<float, 3>(nFaces));
+    vtk::writeList(fmt, faceNormals_);
+    fmt.flush();
+    fmt.endDataArray();
+    fmt.endTag(vtk::fileTag::CELL_DATA);
+
+    fmt.endTag(vtk::fileTag::PIECE);
+    fmt.endTag(vtk::fileTag::UNSTRUCTURED_GRID);
+    fmt.endVTKFile();
+}
+
+
+// ************************************************************************* //

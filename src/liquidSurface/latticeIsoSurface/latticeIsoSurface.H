@@ -1,0 +1,149 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     | built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM is.
+
+Class
+    Foam::latticeIsoSurface
+
+Description
+    Iso-surface of a fineLattice field by marching tetrahedra, step 3 of the
+    three-step liquid surface: closed, manifold, oriented triangles with
+    normals, written as VTK XML PolyData.
+
+    Choice of algorithm (alternatives looked at):
+    - isoSurfaceTopo (OpenFOAM v1912, src/sampling) is marching tetrahedra
+      on a polyMesh: it would need the sparse lattice materialised as a
+      polyMesh (faces, owner/neighbour, cell centres) only to be cut, and it
+      cuts every cell through its centre and face-base tets.
+    - isoSurfaceCell (v1912) is marching cubes per polyMesh cell with its
+      own ambiguity handling, tied to the same polyMesh input.
+    - VTK's vtkFlyingEdges3D/vtkMarchingCubes need a vtkImageData, i.e. one
+      dense box lattice (not the sparse blocks), and VTK is not installed in
+      the project's environment (libvtk9-dev would be a new dependency for
+      every build and for CI).
+    Here every fine cube is split into 12 tetrahedra: its centre (value: the
+    mean of its corners, exact for the trilinear field) joined to the two
+    triangles of each face, the face cut along the diagonal through its
+    corner with the lowest node id.  Neighbouring cubes, also across coarse
+    cells of any orientation, therefore cut their common face the same way,
+    and a tetrahedron has no ambiguous case: the surface has no holes and
+    no cracks, and no case table is needed.  Crossing points are shared
+    through the (node, node) edge key, so every surface edge belongs to
+    exactly two triangles.  A node value equal to the iso-value counts as
+    outside, moved down by 1e-10 to avoid zero-length cuts.
+
+Usage
+    \verbatim
+    latticeIsoSurface surf(lattice, lattice.fraction(alpha, true), 0.5);
+    surf.write("surface.vtp", instant(runTime.value()));
+    surf.writeVtu("surface.vtu");
+    \endverbatim
+
+SourceFiles
+    latticeIsoSurface.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef latticeIsoSurface_H
+#define latticeIsoSurface_H
+
+#include "fineLattice.H"
+#include "faceList.H"
+#include "instant.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class latticeIsoSurface Declaration
+\*---------------------------------------------------------------------------*/
+
+class latticeIsoSurface
+{
+    // Private Data
+
+        //- Surface points
+        pointField points_;
+
+        //- Triangles, oriented with the normal out of the liquid
+        faceList faces_;
+
+        //- Unit face normals
+        vectorField faceNormals_;
+
+        //- Unit point normals (area-weighted)
+        vectorField pointNormals_;
+
+
+public:
+
+    // Constructors
+
+        //- Extract the iso-surface f = iso of a field on the lattice nodes
+        latticeIsoSurface
+        (
+            const fineLattice& lattice,
+            const scalarField& f,
+            const scalar iso
+        );
+
+
+    // Member Functions
+
+        const pointField& points() const
+        {
+            return points_;
+        }
+
+        const faceList& faces() const
+        {
+            return faces_;
+        }
+
+        const vectorField& faceNormals() const
+        {
+            return faceNormals_;
+        }
+
+        const vectorField& pointNormals() const
+        {
+            return pointNormals_;
+        }
+
+        //- Enclosed volume (divergence theorem)
+        scalar volume() const;
+
+        //- Surface area
+        scalar area() const;
+
+        //- Number of edges not shared by exactly two triangles of opposite
+        //  orientation (0 for a closed, manifold, oriented surface)
+        label nBadEdges() const;
+
+        //- Write as VTK XML PolyData (.vtp), with point and face normals
+        void write(const fileName& file, const instant& inst) const;
+
+        //- Write the same triangles as VTK XML UnstructuredGrid (.vtu),
+        //  which meshio (5.x, no PolyData reader) and ParaView read
+        void writeVtu(const fileName& file) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

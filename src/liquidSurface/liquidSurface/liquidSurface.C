@@ -1,0 +1,138 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     | built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM is.
+
+\*---------------------------------------------------------------------------*/
+
+#include "liquidSurface.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::liquidSurface::liquidSurface
+(
+    const fvMesh& mesh,
+    const dictionary& dict
+)
+:
+    mesh_(mesh),
+    fieldName_(dict.getOrDefault<word>("field", "alpha.water")),
+    refinement_(dict.getOrDefault<label>("refinement", 2)),
+    isoValue_(dict.getOrDefault<scalar>("isoValue", 0.5)),
+    cloudName_(dict.getOrDefault<word>("cloud", "sphCloud")),
+    kernelScale_(dict.getOrDefault<scalar>("kernelScale", 1)),
+    matchVolume_(dict.getOrDefault<bool>("matchVolume", true)),
+    lattice_(),
+    surface_()
+{
+    if (refinement_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'refinement' is " << refinement_
+            << ": it must be at least 1" << exit(FatalIOError);
+    }
+    if (isoValue_ <= 0 || isoValue_ >= 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'isoValue' is " << isoValue_
+            << ": it must lie strictly between 0 and 1"
+            << exit(FatalIOError);
+    }
+    if (kernelScale_ <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'kernelScale' is " << kernelScale_
+            << ": it must be positive" << exit(FatalIOError);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::liquidSurface::update
+(
+    const volScalarField& alpha,
+    const UList<point>& particlePositions,
+    const labelUList& particleCells,
+    const scalarField& particleVolumes
+)
+{
+    labelList cells(particleCells);
+    forAll(cells, parti)
+    {
+        if (cells[parti] < 0)
+        {
+            cells[parti] = mesh_.findCell(particlePositions[parti]);
+        }
+    }
+
+    lattice_.reset
+    (
+        new fineLattice
+        (
+            mesh_,
+            refinement_,
+            alpha,
+            particlePositions,
+            cells,
+            particleVolumes,
+            kernelScale_
+        )
+    );
+    lattice_->interpolate(alpha);
+    lattice_->splat(particlePositions, cells, particleVolumes, kernelScale_);
+
+    surface_.reset
+    (
+        new latticeIsoSurface
+        (
+            *lattice_,
+            lattice_->fraction(alpha, matchVolume_),
+            isoValue_
+        )
+    );
+}
+
+
+void Foam::liquidSurface::report(Ostream& os) const
+{
+    if (!lattice_.valid())
+    {
+        return;
+    }
+    const fineLattice& lat = *lattice_;
+    const latticeIsoSurface& surf = *surface_;
+
+    os  << "    refined cells          : " << lat.cells().size()
+        << " of " << mesh_.nCells() << nl
+        << "    fine nodes             : " << lat.points().size() << nl
+        << "    grid conservation error: " << lat.conservationError() << nl
+        << "    particle volume splat  : " << lat.particleVolume() << nl
+        << "    triangles              : " << surf.faces().size() << nl
+        << "    enclosed volume, area  : " << surf.volume() << ' '
+        << surf.area() << endl;
+
+    if (lat.nonHexActiveCells().size())
+    {
+        WarningInFunction
+            << lat.nonHexActiveCells().size()
+            << " interface cells are not hexahedra: they are not refined,"
+            << " keep the coarse field, and the surface is missing there"
+            << endl;
+    }
+    if (lat.nLostParticles())
+    {
+        WarningInFunction
+            << lat.nLostParticles() << " particles are outside the mesh or"
+            << " have no hexahedral cell within reach: not splatted" << endl;
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,160 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     | built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM is.
+
+Class
+    Foam::liquidSurface
+
+Description
+    One smooth liquid surface from a grid volume fraction and particles,
+    by the three-step method of the hybrid VOF-SPH report (section 3):
+    interpolate the volume fraction to a finer lattice, convert the particle
+    volumes to fine volume fractions (the particles predominating), and
+    extract the iso-surface.  See fineLattice (steps 1 and 2) and
+    latticeIsoSurface (step 3).
+
+Usage
+    Settings, e.g. in system/hybridSurfaceDict:
+    \verbatim
+    field           alpha.water;
+    refinement      4;
+    isoValue        0.5;
+    cloud           sphCloud;
+    kernelScale     1;
+    matchVolume     true;
+    \endverbatim
+
+    \table
+        Property     | Description                          | Required | Default
+        field        | volume fraction field                | no  | alpha.water
+        refinement   | fine sub-cells per cell edge (>= 1)  | no  | 2
+        isoValue     | surface level, 0 < isoValue < 1      | no  | 0.5
+        cloud        | particle cloud name                  | no  | sphCloud
+        kernelScale  | tent half-width / V^(1/3) (> 0)      | no  | 1
+        matchVolume  | 0.5 level encloses the liquid         | no  | true
+    \endtable
+
+SourceFiles
+    liquidSurface.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef liquidSurface_H
+#define liquidSurface_H
+
+#include "fineLattice.H"
+#include "latticeIsoSurface.H"
+#include "autoPtr.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class liquidSurface Declaration
+\*---------------------------------------------------------------------------*/
+
+class liquidSurface
+{
+    // Private Data
+
+        //- The mesh
+        const fvMesh& mesh_;
+
+        //- Volume fraction field name
+        word fieldName_;
+
+        //- Refinement factor
+        label refinement_;
+
+        //- Iso-value
+        scalar isoValue_;
+
+        //- Cloud name
+        word cloudName_;
+
+        //- Kernel half-width factor
+        scalar kernelScale_;
+
+        //- The 0.5 level encloses the liquid around every point
+        bool matchVolume_;
+
+        //- The lattice of the last update
+        autoPtr<fineLattice> lattice_;
+
+        //- The surface of the last update
+        autoPtr<latticeIsoSurface> surface_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from mesh and settings; FatalIOError on bad entries
+        liquidSurface(const fvMesh& mesh, const dictionary& dict);
+
+
+    // Member Functions
+
+        const word& fieldName() const
+        {
+            return fieldName_;
+        }
+
+        const word& cloudName() const
+        {
+            return cloudName_;
+        }
+
+        label refinement() const
+        {
+            return refinement_;
+        }
+
+        scalar isoValue() const
+        {
+            return isoValue_;
+        }
+
+        //- Run the three steps for a volume fraction and particles
+        //  (cell -1: the particle is located here)
+        void update
+        (
+            const volScalarField& alpha,
+            const UList<point>& particlePositions,
+            const labelUList& particleCells,
+            const scalarField& particleVolumes
+        );
+
+        const fineLattice& lattice() const
+        {
+            return *lattice_;
+        }
+
+        const latticeIsoSurface& surface() const
+        {
+            return *surface_;
+        }
+
+        //- Print what the last update did
+        void report(Ostream& os) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
