@@ -65,7 +65,7 @@ SOLVERS = {
 RUN_FIELDS = [
     "solver", "cells_per_a", "cells", "time_steps", "wall_s", "cpu_s",
     "end_time", "write_interval", "date", "commit", "host_nproc", "cpu_model",
-    "binary_sha256", "binary_mtime",
+    "build_sha256",
 ]
 SUMMARY_FIELDS = RUN_FIELDS[:6] + [
     "front_err_noshift", "front_err_shift", "height_err_noshift",
@@ -90,12 +90,13 @@ def gravity(case):
     return float(np.linalg.norm(np.asarray(g, dtype=float)))
 
 
-def run_measured(args, cwd, log_name):
+def run_measured(args, cwd, log_name, lib_path):
     """Wall-clock seconds and CPU seconds (user + system) of one command."""
+    env = dict(os.environ, LD_LIBRARY_PATH=lib_path)
     with open(Path(cwd) / log_name, "w") as log:
         start = time.perf_counter()
         proc = subprocess.Popen([str(a) for a in args], cwd=cwd, stdout=log,
-                                stderr=subprocess.STDOUT)
+                                stderr=subprocess.STDOUT, env=env)
         _, status, usage = os.wait4(proc.pid, 0)
         seconds = time.perf_counter() - start
     if os.waitstatus_to_exitcode(status) != 0:
@@ -206,13 +207,33 @@ def machine():
     return os.cpu_count(), model, commit
 
 
-def binary_id(path):
-    """First 12 hex digits of the executable's sha256 and its mtime: other
-    developers rebuild build/bin while benchmarks run."""
-    digest = hashlib.sha256(Path(path).read_bytes()).hexdigest()[:12]
-    mtime = datetime.datetime.fromtimestamp(
-        Path(path).stat().st_mtime, datetime.timezone.utc)
-    return digest, mtime.strftime("%Y-%m-%dT%H:%M:%SZ")
+def snapshot(solver, folder):
+    """Copy of the solver executable and of the project libraries it links
+    (in $FOAM_USER_LIBBIN) into folder, so that every run of this script
+    uses one build while other developers rebuild build/bin and build/lib;
+    the executable to run, the LD_LIBRARY_PATH to run it with, and the first
+    12 hex digits of the sha256 over the copied files."""
+    exe = SOLVERS[solver]
+    if not str(exe).startswith(str(PROJECT)):
+        digest = hashlib.sha256(exe.read_bytes()).hexdigest()[:12]
+        return exe, os.environ.get("LD_LIBRARY_PATH", ""), digest
+    user_lib = Path(os.environ.get("FOAM_USER_LIBBIN",
+                                   PROJECT / "build" / "lib"))
+    (folder / "bin").mkdir(parents=True)
+    (folder / "lib").mkdir()
+    copied = [Path(shutil.copy2(exe, folder / "bin"))]
+    ldd = subprocess.run(["ldd", str(exe)], capture_output=True, text=True,
+                         check=True).stdout
+    for line in ldd.splitlines():
+        parts = line.split("=>")
+        if len(parts) == 2 and parts[1].strip().startswith(str(user_lib)):
+            lib = Path(parts[1].split()[0])
+            copied.append(Path(shutil.copy2(lib, folder / "lib")))
+    sha = hashlib.sha256()
+    for f in copied:
+        sha.update(f.read_bytes())
+    path = f"{folder / 'lib'}:{os.environ.get('LD_LIBRARY_PATH', '')}"
+    return copied[0], path, sha.hexdigest()[:12]
 
 
 def series_path(results, solver, n):
@@ -402,10 +423,14 @@ def main():
     g = gravity(TUTORIAL)
 
     new_rows = []
+    builds_dir = tempfile.TemporaryDirectory(prefix="damBreakValBuild")
+    builds = {}
     if not opts.summary_only:
         for solver in opts.solvers:
             if not SOLVERS[solver].is_file():
                 raise SystemExit(f"no {solver} at {SOLVERS[solver]}")
+            builds[solver] = snapshot(solver, Path(builds_dir.name) / solver)
+            print(f"{solver}: build {builds[solver][2]}", flush=True)
         for k, n in enumerate(opts.resolutions):
             with tempfile.TemporaryDirectory(prefix="damBreakVal") as tmp:
                 base, cx, cy = make_case(tmp, n, opts.end_time,
@@ -415,12 +440,9 @@ def main():
                 for solver in order:
                     case = Path(tmp) / solver
                     shutil.copytree(base, case)
-                    digest, mtime = binary_id(SOLVERS[solver])
-                    wall, cpu = run_measured([SOLVERS[solver]], case,
-                                             f"log.{solver}")
-                    if binary_id(SOLVERS[solver]) != (digest, mtime):
-                        raise SystemExit(f"{SOLVERS[solver]} was rebuilt "
-                                         "during the run: run again")
+                    exe, lib_path, digest = builds[solver]
+                    wall, cpu = run_measured([exe], case, f"log.{solver}",
+                                             lib_path)
                     log = (case / f"log.{solver}").read_text()
                     steps = sum(1 for line in log.splitlines()
                                 if line.startswith("Time = "))
@@ -438,8 +460,7 @@ def main():
                         "write_interval": opts.write_interval,
                         "date": datetime.date.today().isoformat(),
                         "commit": commit, "host_nproc": nproc,
-                        "cpu_model": model, "binary_sha256": digest,
-                        "binary_mtime": mtime,
+                        "cpu_model": model, "build_sha256": digest,
                     }
                     new_rows.append(row)
                     print(f"{solver:16s} {n:3d} cells/a {32 * n * n:7d} "
@@ -448,6 +469,7 @@ def main():
                     shutil.rmtree(case)
                     # Keep runs.csv current after every run
                     merge_runs(results, new_rows)
+    builds_dir.cleanup()
     runs = merge_runs(results, new_rows)
     if not runs:
         raise SystemExit(f"no runs in {results}/runs.csv")
