@@ -6,6 +6,11 @@ the median wall-clock time, of the fastest run, of the CPU time (user +
 system, which other load on the machine disturbs least) and of the peak
 memory.  Target: a run-time ratio of at most 1.02.
 
+Times on a shared machine are noisy, so it also counts the instructions
+each solver executes on a short run under valgrind's callgrind
+(--instructions-end-time, 0 to skip): a count does not depend on other load
+and repeats exactly for the same binary and input.
+
     . etc/bashrc && build/venv/bin/python bench/interFoamOverhead/run.py \
         [--cells-per-a 30] [--end-time 0.1] [--repeats 3]
 """
@@ -37,6 +42,20 @@ def run_measured(args, cwd):
     return seconds, usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024.0
 
 
+def count_instructions(args, cwd):
+    """Instructions executed by one run under callgrind."""
+    out = subprocess.run(
+        ["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null"]
+        + args,
+        cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+        text=True, check=True,
+    ).stdout
+    for line in out.splitlines():
+        if "Collected :" in line:
+            return int(line.split(":")[-1])
+    raise SystemExit(f"no instruction count from callgrind for {args[0]}")
+
+
 def make_case(root, cells_per_a, end_time):
     case = Path(root) / "damBreak"
     shutil.copytree(PROJECT / "tutorials" / "damBreak", case)
@@ -59,6 +78,7 @@ def main():
     parser.add_argument("--cells-per-a", type=int, default=30)
     parser.add_argument("--end-time", type=float, default=0.1)
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--instructions-end-time", type=float, default=0.02)
     opts = parser.parse_args()
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -88,6 +108,19 @@ def main():
                 print(f"  run {i + 1}: {solver:16s} {s:8.2f} s wall "
                       f"{c:8.2f} s cpu {m:8.1f} MiB", flush=True)
 
+        instructions = {}
+        if opts.instructions_end_time > 0 and shutil.which("valgrind"):
+            for solver in cases:
+                case = cases[solver]
+                for d in case.iterdir():
+                    if d.name not in ("0", "constant", "system") and \
+                            d.name[0].isdigit():
+                        shutil.rmtree(d)
+                shutil.rmtree(case / "postProcessing", ignore_errors=True)
+                FoamCase(case).control_dict["endTime"] = \
+                    opts.instructions_end_time
+                instructions[solver] = count_instructions([solver], case)
+
     cells = 32 * opts.cells_per_a ** 2
     print(f"damBreak, {cells} cells, end time {opts.end_time} s, "
           f"{opts.repeats} runs each")
@@ -106,6 +139,11 @@ def main():
           f"{ratio[2]:12.3f}{ratio[3]:10.3f}")
     print(f"run-time ratio (median cpu) {ratio[2]:.3f} (target <= 1.02); "
           f"peak-memory ratio {ratio[3]:.3f}")
+    if instructions:
+        i_s, i_h = instructions["interFoam"], instructions["hybridInterFoam"]
+        print(f"instructions to t = {opts.instructions_end_time} s "
+              f"(callgrind): interFoam {i_s}, hybridInterFoam {i_h}, "
+              f"ratio {i_h / i_s:.4f}")
 
 if __name__ == "__main__":
     main()

@@ -16,7 +16,8 @@ wmake . >> log.wmake 2>&1 || { cat log.wmake; exit 1; }
 
 for spec in "10000 200" "100000 40" "1000000 10"
 do
-    set -- $spec
-    taskset -c 0 sphThroughput -n "$1" -steps "$2" 2>&1 | grep '^nParticles'
+    read -r nParticles nSteps <<< "$spec"
+    taskset -c 0 sphThroughput -n "$nParticles" -steps "$nSteps" 2>&1 \
+        | grep '^nParticles'
 done
 #------------------------------------------------------------------------------
