@@ -19,6 +19,8 @@ License
 #include "volFields.H"
 #include "fvcGrad.H"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 
@@ -35,10 +37,12 @@ Foam::scalar Foam::plicReconstruction::clipTet
     const tetPoints4& t,
     const vector& n,
     const scalar d,
-    DynamicList<tetPoints4>* pieces
+    DynamicList<tetPoints4>* pieces,
+    const scalar hSnap
 )
 {
-    // Heights above the plane; "below" (liquid) is h < 0
+    // Heights above the plane; "below" (liquid) is h < 0.  Heights within
+    // hSnap of zero count as on the plane.
     FixedList<scalar, 4> h;
     FixedList<label, 4> below;
     FixedList<label, 4> above;
@@ -48,6 +52,10 @@ Foam::scalar Foam::plicReconstruction::clipTet
     for (label i = 0; i < 4; ++i)
     {
         h[i] = (n & t[i]) - d;
+        if (mag(h[i]) <= hSnap)
+        {
+            h[i] = 0;
+        }
         if (h[i] < 0)
         {
             below[nBelow++] = i;
@@ -181,6 +189,70 @@ void Foam::plicReconstruction::decompose
             ++k;
         }
     }
+
+    // A canonical order of the tets and of their two edge points, so that
+    // the sampler maps the same random numbers to the same points whatever
+    // the order and orientation of the cell's faces (they change with the
+    // decomposition: a processor face is owned by the local cell).  The
+    // signed volumes above keep the orientation.  Keys are positions
+    // rounded to 1e-9 of the cell size, far above the round-off in which
+    // a decomposed cell's geometry differs.
+    scalar L = VSMALL;
+    for (const tetPoints4& t : tets_)
+    {
+        for (const point& p : t)
+        {
+            L = max(L, cmptMax(cmptMag(p)));
+        }
+    }
+    length_ = L;
+    const scalar q = 1e-9*L;
+
+    auto less = [q](const point& a, const point& b)
+    {
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            const int64_t ka = std::llround(a[d]/q);
+            const int64_t kb = std::llround(b[d]/q);
+            if (ka != kb)
+            {
+                return ka < kb;
+            }
+        }
+        return false;
+    };
+
+    List<point> centroid(nTets);
+    forAll(tets_, i)
+    {
+        tetPoints4& t = tets_[i];
+        if (less(t[3], t[2]))
+        {
+            std::swap(t[2], t[3]);
+        }
+        centroid[i] = 0.25*(t[0] + t[1] + t[2] + t[3]);
+    }
+
+    labelList order(identity(nTets));
+    std::stable_sort
+    (
+        order.begin(),
+        order.end(),
+        [&](const label a, const label b)
+        {
+            return less(centroid[a], centroid[b]);
+        }
+    );
+
+    List<tetPoints4> sortedTets(nTets);
+    scalarList sortedVols(nTets);
+    forAll(order, i)
+    {
+        sortedTets[i] = tets_[order[i]];
+        sortedVols[i] = tetVols_[order[i]];
+    }
+    tets_.transfer(sortedTets);
+    tetVols_.transfer(sortedVols);
 }
 
 
@@ -308,6 +380,7 @@ Foam::plicReconstruction::plicReconstruction
     tets_(),
     tetVols_(),
     V_(0),
+    length_(0),
     n_(normal),
     alpha_(min(max(alpha, scalar(0)), scalar(1))),
     dLocal_(0),
@@ -360,31 +433,71 @@ Foam::tmp<Foam::volVectorField> Foam::plicReconstruction::youngsNormals
 }
 
 
+namespace
+{
+
+// SplitMix64 finaliser: a bijective 64-bit mixing function
+inline uint64_t mix64(uint64_t z)
+{
+    z += UINT64_C(0x9E3779B97F4A7C15);
+    z = (z ^ (z >> 30))*UINT64_C(0xBF58476D1CE4E5B9);
+    z = (z ^ (z >> 27))*UINT64_C(0x94D049BB133111EB);
+    return z ^ (z >> 31);
+}
+
+// Non-negative label (31 bits for a 32-bit label) from a 64-bit hash
+inline Foam::label toSeed(const uint64_t h)
+{
+    return static_cast<Foam::label>(h >> (64 - 8*sizeof(Foam::label) + 1));
+}
+
+} // End anonymous namespace
+
+
 Foam::label Foam::plicReconstruction::randomSeed
 (
-    const label globalCelli,
+    const label a,
+    const label b
+)
+{
+    // Two rounds of mixing over the pair; depends only on the two integers
+    return toSeed
+    (
+        mix64(mix64(static_cast<uint64_t>(a)) ^ static_cast<uint64_t>(b))
+    );
+}
+
+
+Foam::label Foam::plicReconstruction::randomSeed
+(
+    const point& position,
+    const scalar quantum,
     const label timeIndex
 )
 {
-    // Two rounds of a 64-bit mixing function (SplitMix64 finaliser) over
-    // the pair; the result only depends on the two integers
-    auto mix = [](uint64_t z)
+    if (!(quantum > 0))
     {
-        z += UINT64_C(0x9E3779B97F4A7C15);
-        z = (z ^ (z >> 30))*UINT64_C(0xBF58476D1CE4E5B9);
-        z = (z ^ (z >> 27))*UINT64_C(0x94D049BB133111EB);
-        return z ^ (z >> 31);
-    };
+        FatalErrorInFunction
+            << "Rounding step " << quantum << " of the position "
+            << position << " must be positive" << exit(FatalError);
+    }
 
-    const uint64_t h =
-        mix
-        (
-            mix(static_cast<uint64_t>(globalCelli))
-          ^ static_cast<uint64_t>(timeIndex)
-        );
+    // Each component as a signed integer multiple of quantum, mixed in turn
+    uint64_t h = mix64(static_cast<uint64_t>(timeIndex));
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        const int64_t k = std::llround(position[d]/quantum);
+        h = mix64(h ^ static_cast<uint64_t>(k));
+    }
 
-    // Non-negative label (31 bits for a 32-bit label)
-    return static_cast<label>(h >> (64 - 8*sizeof(label) + 1));
+    return toSeed(h);
+}
+
+
+Foam::scalar Foam::plicReconstruction::positionQuantum(const polyMesh& mesh)
+{
+    // polyMesh::bounds() is reduced over the processors
+    return 1e-9*max(mag(mesh.bounds().span()), VSMALL);
 }
 
 
@@ -446,12 +559,19 @@ Foam::List<Foam::point> Foam::plicReconstruction::samplePoints
         return result;
     }
 
+    // Points within 1e-12 of the cell size of the plane count as on it:
+    // where the plane passes through a point of the decomposition (the
+    // cell centre for alpha = 0.5 and a symmetric cell), the round-off sign
+    // of its height would otherwise change the clipped pieces, and with
+    // them the points drawn, between decompositions
+    const scalar hSnap = 1e-12*length_;
+
     DynamicList<tetPoints4> pieces(3*tets_.size());
     forAll(tets_, i)
     {
         if (tetVols_[i] > 0)
         {
-            clipTet(tets_[i], n_, dLocal_, &pieces);
+            clipTet(tets_[i], n_, dLocal_, &pieces, hSnap);
         }
     }
 

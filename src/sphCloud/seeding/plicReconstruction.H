@@ -30,7 +30,11 @@ Description
     continuous in d, and d is found by safeguarded regula falsi (Illinois)
     with bisection fall-back inside [min n.x, max n.x] of the cell's points,
     to round-off.  Points are stored relative to the cell centre to keep
-    the round-off small.  The same clipped tets serve the sampler: a tet is
+    the round-off small.  The tets are put in a canonical order (by their
+    centroids, their two edge points by position, both rounded to 1e-9 of
+    the cell size), so that neither the plane nor the sampler depends on
+    the order or orientation of the cell's faces, which change with the
+    decomposition.  The same clipped tets serve the sampler: a tet is
     picked with probability proportional to its volume and a point is drawn
     uniformly in it (normalised exponential barycentric coordinates).
 
@@ -44,16 +48,28 @@ Description
     give the 1e-12 relative volume match needed for conservation, nor the
     decomposition that the sampler needs, so it is not used.
 
-    Seeds: randomSeed(globalCell, timeIndex) gives the seed of a
-    Foam::Random from the cell's global index and the time index only, so
-    the points of a cell do not depend on the order in which cells are
-    processed nor on the other cells.
+    Seeds: randomSeed(cellCentre, quantum, timeIndex) gives the seed of a
+    Foam::Random from the cell centre, rounded to a multiple of quantum in
+    each direction, and the time index only, so the points of a cell do not
+    depend on the order in which cells are processed, nor on the other
+    cells, nor on the decomposition (a cell's index changes with the
+    decomposition, its centre does not).  positionQuantum(mesh) is 1e-9 of
+    the diagonal of the mesh's global bounding box: much coarser than the
+    round-off in which a decomposed mesh's cell centres differ from the
+    serial ones (face order and orientation change the sums, about 1e-16
+    relative), much finer than any cell.  A centre within round-off of the
+    middle between two multiples could still round differently; for one
+    coordinate the chance is about 1e-7.
 
 Usage
     \verbatim
     const vector n = plicReconstruction::youngsNormal(gradAlpha[celli]);
     plicReconstruction plic(mesh, celli, n, alpha[celli]);
-    Random rnd(plicReconstruction::randomSeed(globalCelli, timeIndex));
+    const scalar q = plicReconstruction::positionQuantum(mesh);
+    Random rnd
+    (
+        plicReconstruction::randomSeed(mesh.cellCentres()[celli], q, timeIndex)
+    );
     const List<point> pts = plic.samplePoints(10, rnd);
     Info<< "error " << plic.liquidVolume() - alpha[celli]*mesh.V()[celli];
     \endverbatim
@@ -106,6 +122,10 @@ private:
         //- Cell volume: sum of tetVols_
         scalar V_;
 
+        //- Largest coordinate of a decomposition point relative to
+        //  origin_ (length scale of the cell) [m]
+        scalar length_;
+
         //- Unit normal, out of the liquid
         vector n_;
 
@@ -125,13 +145,15 @@ private:
         static scalar tetVolume(const tetPoints4& t);
 
         //- Volume of tet t with n.x < d; appends the clipped tets to
-        //  pieces if not null
+        //  pieces if not null.  Points with |n.x - d| <= hSnap count as
+        //  on the plane.
         static scalar clipTet
         (
             const tetPoints4& t,
             const vector& n,
             const scalar d,
-            DynamicList<tetPoints4>* pieces
+            DynamicList<tetPoints4>* pieces,
+            const scalar hSnap = 0
         );
 
         //- Decompose the cell into tets
@@ -165,9 +187,24 @@ public:
         //- Youngs normals of all cells from fvc::grad(alpha)
         static tmp<volVectorField> youngsNormals(const volScalarField& alpha);
 
-        //- Seed for Foam::Random from a global cell index and a time index
-        //  (integer hash, non-negative)
-        static label randomSeed(const label globalCelli, const label timeIndex);
+        //- Seed for Foam::Random from two integers, e.g. another seed and
+        //  a counter (integer hash, non-negative)
+        static label randomSeed(const label a, const label b);
+
+        //- Seed for Foam::Random from a position rounded to a multiple of
+        //  quantum in each component, and a time index (integer hash,
+        //  non-negative).  The same for the same cell in any decomposition.
+        static label randomSeed
+        (
+            const point& position,
+            const scalar quantum,
+            const label timeIndex
+        );
+
+        //- Rounding step of positions for randomSeed: 1e-9 of the diagonal
+        //  of the mesh's bounding box (global: the same on every processor
+        //  and in the undecomposed mesh) [m]
+        static scalar positionQuantum(const polyMesh& mesh);
 
 
     // Member Functions

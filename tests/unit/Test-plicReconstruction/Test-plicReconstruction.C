@@ -29,9 +29,13 @@ Description
       surface, independent of the decomposition) and below the plane, their
       mean
       is the centroid of the liquid part within 5 standard errors;
-    - the same (cell, time index) seed gives the same points whatever the
-      order in which the cells are processed, and another time index gives
-      other points.
+    - the same (cell centre, time index) seed gives the same points whatever
+      the order in which the cells are processed, and another time index
+      gives other points;
+    - the seed of a cell centre is unchanged by a perturbation of 1e3 ulps
+      (more than a decomposed mesh's round-off) in any direction, changes
+      for a shift of a few rounding steps, and the seeds of all cells
+      differ (no collisions on this mesh).
     Prints the measured maxima and exits with FatalError on a failure.
 
 Usage
@@ -44,7 +48,6 @@ Usage
 
 #include "fvCFD.H"
 #include "plicReconstruction.H"
-#include "globalIndex.H"
 
 using namespace Foam;
 
@@ -123,7 +126,7 @@ int main(int argc, char *argv[])
     const label nPoints = args.getOrDefault<label>("nPoints", 2000);
     const scalar tol = 1e-12;
 
-    const globalIndex globalCells(mesh.nCells());
+    const scalar quantum = plicReconstruction::positionQuantum(mesh);
 
     Random rnd(12345);
 
@@ -241,7 +244,8 @@ int main(int argc, char *argv[])
             (
                 plicReconstruction::randomSeed
                 (
-                    globalCells.toGlobal(celli),
+                    mesh.cellCentres()[celli],
+                    quantum,
                     k
                 )
             );
@@ -326,7 +330,8 @@ int main(int argc, char *argv[])
             (
                 plicReconstruction::randomSeed
                 (
-                    globalCells.toGlobal(celli),
+                    mesh.cellCentres()[celli],
+                    quantum,
                     timeIndex
                 )
             );
@@ -343,7 +348,8 @@ int main(int argc, char *argv[])
             (
                 plicReconstruction::randomSeed
                 (
-                    globalCells.toGlobal(celli),
+                    mesh.cellCentres()[celli],
+                    quantum,
                     timeIndex
                 )
             );
@@ -353,7 +359,8 @@ int main(int argc, char *argv[])
             (
                 plicReconstruction::randomSeed
                 (
-                    globalCells.toGlobal(celli),
+                    mesh.cellCentres()[celli],
+                    quantum,
                     timeIndex + 1
                 )
             );
@@ -375,6 +382,51 @@ int main(int argc, char *argv[])
             }
         }
     }
+
+    // Seeds from positions: stable under round-off, distinct per cell
+    label nChangedByRoundOff = 0;
+    label nSameAfterShift = 0;
+    label nCollisions = 0;
+    {
+        const scalar eps = std::numeric_limits<scalar>::epsilon();
+        labelHashSet seeds;
+        forAll(mesh.cells(), celli)
+        {
+            const point& c = mesh.cellCentres()[celli];
+            const label s0 = plicReconstruction::randomSeed(c, quantum, 3);
+            if (!seeds.insert(s0))
+            {
+                ++nCollisions;
+            }
+            for (direction d = 0; d < 3; ++d)
+            {
+                for (const scalar sgn : {-1.0, 1.0})
+                {
+                    point cp(c);
+                    cp[d] += sgn*1e3*eps*max(mag(c[d]), quantum);
+                    if (plicReconstruction::randomSeed(cp, quantum, 3) != s0)
+                    {
+                        ++nChangedByRoundOff;
+                    }
+                    point cs(c);
+                    cs[d] += sgn*3*quantum;
+                    if (plicReconstruction::randomSeed(cs, quantum, 3) == s0)
+                    {
+                        ++nSameAfterShift;
+                    }
+                }
+            }
+        }
+    }
+
+    Info<< "rounding step of positions       " << quantum << nl
+        << "seeds changed by 1e3 ulps        " << nChangedByRoundOff << nl
+        << "seeds unchanged by 3 steps       " << nSameAfterShift << nl
+        << "seed collisions between cells    " << nCollisions << endl;
+
+    check(nChangedByRoundOff == 0, "seed stable under round-off");
+    check(nSameAfterShift == 0, "seed changes with the position");
+    check(nCollisions == 0, "distinct seeds per cell");
 
     Info<< "points differing, reversed order " << nDiffer << nl
         << "points equal, other time index   " << nSameOtherTime << endl;

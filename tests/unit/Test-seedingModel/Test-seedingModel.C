@@ -30,6 +30,9 @@ Description
       in it, to round-off, and never exceeds alpha*V;
     - particles carry the interpolated grid velocity and the cloud density;
     - a second call gives identical particles (reproducible);
+    - prints the number of particles, the sum of their originIds and of
+      their positions over all processors: the same in any decomposition
+      (compared by the pytest wrapper tests/test_parallel.py);
     - the Courant-limit check warns only for gamma >= maxCo.
     A bad gamma in the dictionary ends in a FatalIOError naming the entry
     (checked by the pytest wrapper).
@@ -38,11 +41,14 @@ Usage
     \verbatim
     blockMesh -case case
     Test-seedingModel -case case
+    decomposePar -case case
+    mpirun -np 2 Test-seedingModel -case case -parallel
     \endverbatim
 
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "IOmanip.H"
 #include "sphCloud.H"
 #include "seedingModel.H"
 #include "underResolvedCell.H"
@@ -110,6 +116,10 @@ int main(int argc, char *argv[])
             Up[facei] = vector(Ux0*Cf[facei].x(), 0, -0.5);
         }
     }
+
+    // Processor patches (decomposed run) take the neighbours' values
+    alpha.correctBoundaryConditions();
+    U.correctBoundaryConditions();
 
     sphCloud cloud(mesh);
     autoPtr<seedingModel> model = seedingModel::New(cloud.subModels(), mesh);
@@ -210,6 +220,17 @@ int main(int argc, char *argv[])
     }
     reduce(vParticles, sumOp<scalar>());
 
+    // Decomposition-independent fingerprint of the seeded particles
+    scalar originIdSum = 0;
+    vector positionSum(Zero);
+    for (const sphParcel& p : particles)
+    {
+        originIdSum += p.originId();
+        positionSum += p.position();
+    }
+    reduce(originIdSum, sumOp<scalar>());
+    reduce(positionSum, sumOp<vector>());
+
     Info<< "gamma                        " << gamma << nl
         << "particles seeded             "
         << returnReduce(nNew, sumOp<label>()) << nl
@@ -228,10 +249,17 @@ int main(int argc, char *argv[])
         << "wrong particle velocity      "
         << returnReduce(nBadU, sumOp<label>()) << nl
         << "particles differing, 2nd call "
-        << returnReduce(nDiffer, sumOp<label>()) << endl;
+        << returnReduce(nDiffer, sumOp<label>()) << nl
+        << "sum of originIds             " << setprecision(17)
+        << originIdSum << nl
+        << "sum of positions             " << positionSum << endl;
 
     check(nNew == particles.size(), "returned count");
-    check(nExpected > 0, "some cells meet eq. 1");
+    check
+    (
+        returnReduce(nExpected, sumOp<label>()) > 0,
+        "some cells meet eq. 1"
+    );
     check(nWrongSelection == 0, "seeded exactly where eq. 1 holds");
     check(nOverdrawn == 0, "never more than alpha*V");
     check(maxVolErr < 1e-14, "dV equals the particle volume per cell");

@@ -18,7 +18,6 @@ License
 #include "addToRunTimeSelectionTable.H"
 #include "plicReconstruction.H"
 #include "interpolationCellPoint.H"
-#include "globalIndex.H"
 #include "fvcGrad.H"
 #include "boundBox.H"
 
@@ -211,7 +210,7 @@ Foam::label Foam::seedingModels::underResolvedCell::seed
 
     const volVectorField gradAlpha(fvc::grad(alpha));
     const interpolationCellPoint<vector> UInterp(U);
-    const globalIndex globalCells(mesh_.nCells());
+    const scalar quantum = plicReconstruction::positionQuantum(mesh_);
 
     label nNew = 0;
 
@@ -246,8 +245,14 @@ Foam::label Foam::seedingModels::underResolvedCell::seed
 
         const plicReconstruction plic(mesh_, celli, nOut, alpha[celli]);
 
-        const label gc = globalCells.toGlobal(celli);
-        const label seed = plicReconstruction::randomSeed(gc, timeIndex);
+        // Seed and origin ids from the cell centre and the time index: the
+        // same particles in any decomposition
+        const label seed = plicReconstruction::randomSeed
+        (
+            mesh_.cellCentres()[celli],
+            quantum,
+            timeIndex
+        );
         Random rnd(seed);
 
         const List<point> pts = plic.samplePoints(n, rnd);

@@ -29,12 +29,13 @@ Description
 
     In a selected cell the interface is reconstructed by PLIC
     (plicReconstruction) and N = floor(seedFraction*alpha*V/v_p) particles
-    of volume v_p are placed uniformly at random below the plane
-    (reproducibly: the random seed depends only on the cell's global index
-    and the time index), capped by maxParticlesPerCell; so at most
-    seedFraction*alpha*V is taken, never more than the cell holds.  Each
-    particle gets the grid velocity interpolated (cell-point) at its
-    position and the cloud's density.
+    of volume v_p are placed uniformly at random below the plane,
+    reproducibly: the random seed (plicReconstruction::randomSeed) depends
+    only on the cell centre and the time index, so the particles and their
+    originId are the same in any decomposition.  N is capped by
+    maxParticlesPerCell; so at most seedFraction*alpha*V is taken, never
+    more than the cell holds.  Each particle gets the grid velocity
+    interpolated (cell-point) at its position and the cloud's density.
 
     Defaults: alphaMin 0.01 and alphaMax 0.99.  Below 1% a cell's liquid is
     mostly the smeared tail of the VOF interface (and too little for a
