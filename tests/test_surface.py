@@ -1,0 +1,333 @@
+"""The liquid surface from grid alpha and particles (issue 4).
+
+src/liquidSurface (three-step surface of the hybrid VOF-SPH report,
+section 3) is checked through the C++ test Test-liquidSurface, which builds
+the sphere in memory on a blockMesh cube and prints what it measured, and
+through the hybridSurface utility on a case written to disk, read back
+with meshio.  The cubes are made here, in temporary folders.
+"""
+
+import base64
+import json
+import re
+import shutil
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import meshio
+import numpy as np
+import pytest
+
+from conftest import run
+
+FOAM_HEADER = (
+    "FoamFile {{ version 2.0; format ascii; class dictionary; "
+    "object {}; }}\n"
+)
+
+CONTROL = """application hybridSurface;
+startFrom startTime; startTime 0; stopAt endTime; endTime 1; deltaT 1;
+writeControl timeStep; writeInterval 1; writeFormat ascii;
+writePrecision 12; timeFormat general; timePrecision 6;
+"""
+
+SCHEMES = """ddtSchemes { default Euler; }
+gradSchemes { default Gauss linear; }
+divSchemes { default none; }
+laplacianSchemes { default Gauss linear corrected; }
+interpolationSchemes { default linear; }
+snGradSchemes { default corrected; }
+"""
+
+BLOCKMESH = """vertices ((0 0 0) (1 0 0) (1 1 0) (0 1 0)
+          (0 0 1) (1 0 1) (1 1 1) (0 1 1));
+blocks (hex (0 1 2 3 4 5 6 7) ({n} {n} {n}) simpleGrading (1 1 1));
+boundary
+(
+    walls
+    {{
+        type wall;
+        faces ((0 3 2 1) (4 5 6 7) (0 1 5 4) (2 3 7 6) (0 4 7 3) (1 2 6 5));
+    }}
+);
+"""
+
+RADIUS = 0.25
+CENTRE = np.array([0.503, 0.497, 0.511])
+SPHERE_VOLUME = 4.0 / 3.0 * np.pi * RADIUS**3
+SPHERE_AREA = 4.0 * np.pi * RADIUS**2
+
+
+def make_cube(case, n):
+    """A unit cube of n^3 hex cells (blockMesh), no fields."""
+    system = Path(case) / "system"
+    system.mkdir(parents=True)
+    for name, body in (
+        ("controlDict", CONTROL),
+        ("fvSchemes", SCHEMES),
+        ("fvSolution", ""),
+        ("blockMeshDict", BLOCKMESH.format(n=n)),
+    ):
+        (system / name).write_text(FOAM_HEADER.format(name) + body)
+    run(["blockMesh"], cwd=case)
+    return Path(case)
+
+
+@pytest.fixture(scope="module")
+def cubes(tmp_path_factory):
+    """Cubes of 16^3 and 32^3 cells, made once for the module."""
+    root = tmp_path_factory.mktemp("cubes")
+    return {n: make_cube(root / f"cube{n}", n) for n in (16, 32)}
+
+
+NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+KEYS = (
+    "cellsPerRadius", "particleVolume", "splatVolume", "refinedCells",
+    "badEdges", "conservationError", "volumeError", "areaError",
+    "interfaceCells", "layerCells", "flatHeightError",
+)
+
+
+def measure(case, *args, check=True):
+    """Run Test-liquidSurface in a case; the printed numbers as a dict."""
+    result = run(
+        ["Test-liquidSurface", "-case", case, *args],
+        cwd=case,
+        check=check,
+        log="log.Test-liquidSurface",
+    )
+    values = {}
+    for key in KEYS:
+        match = re.search(rf"\b{key} ({NUMBER})", result.output)
+        if match:
+            values[key] = float(match.group(1))
+    values["output"] = result.output
+    values["returncode"] = result.returncode
+    return values
+
+
+def mesh_checks(points, triangles):
+    """Bad edges (not used by exactly two triangles of opposite
+    orientation), enclosed volume and area of a triangle surface."""
+    edges = np.concatenate(
+        [triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]]
+    )
+    key = np.sort(edges, axis=1)
+    sign = np.where(edges[:, 0] < edges[:, 1], 1, -1)
+    _, inverse, count = np.unique(
+        key, axis=0, return_inverse=True, return_counts=True
+    )
+    orientation = np.zeros(len(count), dtype=int)
+    np.add.at(orientation, inverse.ravel(), sign)
+    bad = int(np.sum((count != 2) | (orientation != 0)))
+
+    a, b, c = (points[triangles[:, i]] for i in range(3))
+    volume = np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0
+    area = 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1).sum()
+    return bad, volume, area
+
+
+# ---------------------------------------------------------------------------
+# The library, through Test-liquidSurface
+
+MODES = ("particles", "grid", "half")
+
+
+@pytest.mark.parametrize("mode", MODES)
+def test_sphere_closed_volume_area(cubes, mode):
+    """At 8 fine cells per radius (16^3 cells, refinement 2): closed and
+    manifold, volume within 1 %, area within 2 % of the exact sphere."""
+    m = measure(cubes[16], "-mode", mode, "-refinement", 2,
+                "-radius", RADIUS)
+    print(f"{mode}: {m['cellsPerRadius']:.0f} fine cells per radius, "
+          f"volume error {m['volumeError']:+.4%}, "
+          f"area error {m['areaError']:+.4%}")
+    assert m["returncode"] == 0, m["output"][-2000:]
+    assert m["cellsPerRadius"] == pytest.approx(8)
+    assert m["badEdges"] == 0
+    assert abs(m["volumeError"]) < 0.01
+    assert abs(m["areaError"]) < 0.02
+
+
+@pytest.mark.parametrize("mode", ("particles", "half"))
+def test_splat_conserves_particle_volume(cubes, mode):
+    """The fractions a particle adds integrate to its volume exactly."""
+    m = measure(cubes[16], "-mode", mode, "-refinement", 3,
+                "-radius", RADIUS)
+    assert m["returncode"] == 0, m["output"][-2000:]
+    assert m["particleVolume"] > 0
+    assert m["splatVolume"] == pytest.approx(m["particleVolume"],
+                                             rel=1e-12, abs=0)
+
+
+@pytest.mark.parametrize("mode", MODES)
+def test_sphere_converges(cubes, mode):
+    """Volume error falls as the lattice is refined: 8 -> 16 fine cells per
+    radius, by a finer grid (32^3, r = 2) and by a finer lattice on the
+    same grid (16^3, r = 4); the area stays within 2 %."""
+    runs = {
+        "8 (16^3, r=2)": (cubes[16], 2),
+        "16 (32^3, r=2)": (cubes[32], 2),
+        "16 (16^3, r=4)": (cubes[16], 4),
+    }
+    errors = {}
+    for label, (case, r) in runs.items():
+        m = measure(case, "-mode", mode, "-refinement", r,
+                    "-radius", RADIUS)
+        assert m["returncode"] == 0, m["output"][-2000:]
+        errors[label] = (m["volumeError"], m["areaError"])
+        print(f"{mode:9s} cells/radius {label:15s} "
+              f"volume {m['volumeError']:+.5%} area {m['areaError']:+.5%}")
+
+    coarse = abs(errors["8 (16^3, r=2)"][0])
+    assert abs(errors["16 (32^3, r=2)"][0]) < coarse
+    if mode != "grid":
+        # the grid part is limited by the 16^3 grid itself
+        assert abs(errors["16 (16^3, r=4)"][0]) < coarse
+    for volume, area in errors.values():
+        assert abs(volume) < 0.01
+        assert abs(area) < 0.02
+    if mode == "grid":
+        assert abs(errors["16 (32^3, r=2)"][1]) < abs(
+            errors["8 (16^3, r=2)"][1])
+
+
+def test_flat_surface_refines_interface_layer(cubes):
+    """No particles, a flat surface: exactly the interface cells (mixed or
+    a point neighbour differs: three layers) are refined, and the surface
+    lies flat at its height."""
+    m = measure(cubes[16], "-mode", "flat", "-refinement", 4)
+    assert m["returncode"] == 0, m["output"][-2000:]
+    print(f"refined {m['refinedCells']:.0f} of 4096 cells, layer "
+          f"{m['layerCells']:.0f}, height error {m['flatHeightError']:.4f} "
+          "cells")
+    assert m["refinedCells"] == m["interfaceCells"] == 3 * m["layerCells"]
+    assert m["layerCells"] == 256
+    assert m["flatHeightError"] < 0.02
+
+
+# ---------------------------------------------------------------------------
+# The utility
+
+def read_vtp(path):
+    """Points and triangles of a VTK XML PolyData file (inline base64,
+    UInt64 headers, as OpenFOAM's vtk::surfaceWriter writes it)."""
+    root = ET.parse(path).getroot()
+    assert root.get("type") == "PolyData"
+    assert root.get("header_type") == "UInt64"
+    piece = root.find("PolyData/Piece")
+
+    def array(element, dtype):
+        raw = base64.b64decode(element.text.strip())
+        nbytes = int(np.frombuffer(raw[:8], dtype="<u8")[0])
+        return np.frombuffer(raw[8:8 + nbytes], dtype=dtype)
+
+    points = array(piece.find("Points/DataArray"), "<f4").reshape(-1, 3)
+    polys = {
+        a.get("Name"): a for a in piece.findall("Polys/DataArray")
+    }
+    conn = array(polys["connectivity"], "<i4")
+    offsets = array(polys["offsets"], "<i4")
+    assert np.all(np.diff(np.concatenate([[0], offsets])) == 3)
+    assert int(piece.get("NumberOfPoints")) == len(points)
+    assert int(piece.get("NumberOfPolys")) == len(offsets)
+    return points, conn.reshape(-1, 3)
+
+
+@pytest.fixture
+def surface_case(tmp_path):
+    """A 16^3 cube with the half-and-half sphere at times 0 and 0.5 and the
+    grid half alone (no particles) at time 1."""
+    case = make_cube(tmp_path / "surface", 16)
+    run(["Test-liquidSurface", "-case", case, "-mode", "half", "-write",
+         "-radius", RADIUS], cwd=case)
+    assert (case / "0/lagrangian/sphCloud/positions").is_file()
+    assert (case / "0/lagrangian/sphCloud/volume").is_file()
+    shutil.copytree(case / "0", case / "0.5")
+    shutil.copytree(case / "0", case / "1")
+    shutil.rmtree(case / "1/lagrangian")
+    return case
+
+
+def test_utility_writes_every_time(surface_case):
+    """Per time a .vtp (PolyData) and a .vtu (meshio), with normals; the
+    surface closed, its volume right; series files list every time, also
+    after a second run with -latestTime."""
+    case = surface_case
+    (case / "system/hybridSurfaceDict").write_text(
+        FOAM_HEADER.format("hybridSurfaceDict")
+        + "field alpha.water;\nrefinement 2;\nisoValue 0.5;\n"
+        "cloud sphCloud;\n"
+    )
+    result = run(["hybridSurface"], cwd=case)
+    assert "particles              : 0" in result.output  # time 1
+    out = case / "postProcessing/hybridSurface"
+
+    times = ["0", "0.5", "1"]
+    for t in times:
+        surface = meshio.read(out / t / "hybridSurface.vtu")
+        triangles = surface.cells_dict["triangle"]
+        bad, volume, area = mesh_checks(surface.points, triangles)
+        expected = SPHERE_VOLUME if t != "1" else SPHERE_VOLUME / 2
+        print(f"time {t}: {len(triangles)} triangles, bad edges {bad}, "
+              f"volume error {volume / expected - 1:+.4%}")
+        assert bad == 0
+        assert volume == pytest.approx(expected, rel=0.01)
+
+        normals = surface.point_data["Normals"]
+        assert normals.shape == surface.points.shape
+        assert np.allclose(np.linalg.norm(normals, axis=1), 1, atol=1e-5)
+        # normals point out of the liquid (the volume is positive: the
+        # triangles are oriented outwards; on the sphere also radially)
+        assert volume > 0
+        if t != "1":
+            radial = surface.points - CENTRE
+            outward = np.einsum("ij,ij->i", normals, radial) > 0
+            assert np.mean(outward) > 0.99
+
+        points, polys = read_vtp(out / t / "hybridSurface.vtp")
+        assert np.allclose(points, surface.points, atol=1e-6)
+        assert np.array_equal(polys, triangles)
+
+    for ext in ("vtp", "vtu"):
+        series = json.loads((out / f"hybridSurface.{ext}.series").read_text())
+        assert [f["time"] for f in series["files"]] == [0, 0.5, 1]
+        assert [f["name"] for f in series["files"]] == [
+            f"{t}/hybridSurface.{ext}" for t in times
+        ]
+
+    run(["hybridSurface", "-latestTime"], cwd=case, log="log.latest")
+    series = json.loads((out / "hybridSurface.vtp.series").read_text())
+    assert [f["time"] for f in series["files"]] == [0, 0.5, 1]
+
+
+@pytest.mark.parametrize(
+    "settings, message",
+    [
+        ("field alpha.oil;\n", r"Entry 'field'.*alpha\.oil"),
+        ("refinement 0;\n", r"Entry 'refinement' is 0"),
+        ("isoValue 1.5;\n", r"Entry 'isoValue' is 1\.5"),
+    ],
+    ids=["unknown field", "refinement below 1", "isoValue outside (0, 1)"],
+)
+def test_utility_bad_settings(surface_case, settings, message):
+    """Bad entries: an OpenFOAM fatal IO error naming the entry and the
+    dictionary, non-zero exit."""
+    case = surface_case
+    (case / "system/hybridSurfaceDict").write_text(
+        FOAM_HEADER.format("hybridSurfaceDict") + settings
+    )
+    result = run(["hybridSurface"], cwd=case, check=False)
+    assert result.returncode != 0
+    assert "FOAM FATAL IO ERROR" in result.output
+    assert re.search(message, result.output), result.tail()
+    assert "hybridSurfaceDict" in result.output
+
+
+def test_utility_no_time_directories(tmp_path):
+    """A case with a mesh but no time directories fails with a message."""
+    case = make_cube(tmp_path / "empty", 4)
+    result = run(["hybridSurface"], cwd=case, check=False)
+    assert result.returncode != 0
+    assert "FOAM FATAL ERROR" in result.output
+    assert "No time directories" in result.output
