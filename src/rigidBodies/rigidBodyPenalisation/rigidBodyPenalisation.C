@@ -1,0 +1,479 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     | built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM is.
+\*---------------------------------------------------------------------------*/
+
+#include "rigidBodyPenalisation.H"
+#include "fvMatrices.H"
+#include "fvmSup.H"
+#include "uniformDimensionedFields.H"
+#include "zeroGradientFvPatchFields.H"
+#include "quaternion.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace fv
+{
+    defineTypeNameAndDebug(rigidBodyPenalisation, 0);
+    addToRunTimeSelectionTable(option, rigidBodyPenalisation, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::vector Foam::fv::rigidBodyPenalisation::gravity() const
+{
+    if (mesh_.foundObject<uniformDimensionedVectorField>("g"))
+    {
+        return mesh_.lookupObject<uniformDimensionedVectorField>("g").value();
+    }
+    return Zero;
+}
+
+
+void Foam::fv::rigidBodyPenalisation::insideMomentum
+(
+    const volScalarField& rho,
+    const volVectorField& U,
+    vector& P,
+    vector& L
+) const
+{
+    const vectorField& C = mesh_.C().primitiveField();
+    const scalarField& V = mesh_.V().field();
+    const scalarField& chi = chi_.primitiveField();
+    const rigidBody::kinematics& k = body_->current();
+
+    P = Zero;
+    L = Zero;
+    forAll(chi, celli)
+    {
+        if (chi[celli] > 0)
+        {
+            const vector m(chi[celli]*rho[celli]*V[celli]*U[celli]);
+            P += m;
+            L += (body_->arm(C[celli], k) ^ m);
+        }
+    }
+    reduce(P, sumOp<vector>());
+    reduce(L, sumOp<vector>());
+}
+
+
+void Foam::fv::rigidBodyPenalisation::checkStep()
+{
+    const label timeIndex = mesh_.time().timeIndex();
+    if (timeIndex == stepIndex_)
+    {
+        return;
+    }
+
+    if (pending_)
+    {
+        commit();
+    }
+
+    chi_.primitiveFieldRef() = body_->chi();
+    chi_.correctBoundaryConditions();
+    stepIndex_ = timeIndex;
+}
+
+
+void Foam::fv::rigidBodyPenalisation::commit()
+{
+    body_->commit();
+    Pin0_ = Pin_;
+    Lin0_ = Lin_;
+    pending_ = false;
+
+    if (!writeToFile())
+    {
+        return;
+    }
+
+    const rigidBody::kinematics& k = body_->current();
+    const quaternion q(k.Q);
+
+    OFstream& os = file();
+    os  << trialTime_
+        << tab << k.centre.x() << tab << k.centre.y() << tab << k.centre.z()
+        << tab << k.v.x() << tab << k.v.y() << tab << k.v.z()
+        << tab << q.w() << tab << q.v().x() << tab << q.v().y()
+        << tab << q.v().z()
+        << tab << k.omega.x() << tab << k.omega.y() << tab << k.omega.z()
+        << tab << force_.x() << tab << force_.y() << tab << force_.z()
+        << tab << torque_.x() << tab << torque_.y() << tab << torque_.z()
+        << endl;
+}
+
+
+void Foam::fv::rigidBodyPenalisation::writeState() const
+{
+    IOdictionary state
+    (
+        IOobject
+        (
+            "rigidBodyState",
+            mesh_.time().timeName(),
+            "uniform",
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    body_->writeState(state);
+    state.set("time", trialTime_);
+    state.set("insideMomentum", Pin_);
+    state.set("insideAngularMomentum", Lin_);
+    state.set("force", force_);
+    state.set("torque", torque_);
+
+    // Full precision whatever writePrecision says: a restart continues
+    // the body from these numbers
+    const unsigned int oldPrecision = IOstream::defaultPrecision(17);
+    state.regIOobject::write();
+    IOstream::defaultPrecision(oldPrecision);
+
+    // chi of the state at the end of the step, for ParaView
+    volScalarField chiEnd
+    (
+        IOobject
+        (
+            "chi",
+            mesh_.time().timeName(),
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh_,
+        dimensionedScalar(dimless, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    );
+    chiEnd.primitiveFieldRef() = body_->chi(body_->trial());
+    chiEnd.correctBoundaryConditions();
+    chiEnd.write();
+}
+
+
+void Foam::fv::rigidBodyPenalisation::writeFileHeader()
+{
+    if (!writeToFile())
+    {
+        return;
+    }
+
+    OFstream& os = file();
+    functionObjects::writeFile::writeHeader
+    (
+        os,
+        "Rigid body " + name_ + " (force and torque: fluid on"
+        " body, without the body's weight)"
+    );
+    writeHeaderValue(os, "mass", body_->mass());
+    writeHeaderValue(os, "volume", body_->volume());
+    writeCommented(os, "time");
+    const wordList cols
+    ({
+        "x", "y", "z", "vx", "vy", "vz", "qw", "qx", "qy", "qz",
+        "omegax", "omegay", "omegaz", "Fx", "Fy", "Fz", "Tx", "Ty", "Tz"
+    });
+    for (const word& col : cols)
+    {
+        writeTabbed(os, col);
+    }
+    os  << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::fv::rigidBodyPenalisation::rigidBodyPenalisation
+(
+    const word& name,
+    const word& modelType,
+    const dictionary& dict,
+    const fvMesh& mesh
+)
+:
+    option(name, modelType, dict, mesh),
+    functionObjects::writeFile(mesh, "rigidBody", "rigidBody"),
+    UName_(coeffs_.getOrDefault<word>("U", "U")),
+    rhoName_(coeffs_.getOrDefault<word>("rho", "rho")),
+    penalty_(coeffs_.getOrDefault<scalar>("penalty", 1e4)),
+    body_(),
+    chi_
+    (
+        IOobject
+        (
+            "chi",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedScalar(dimless, Zero),
+        zeroGradientFvPatchScalarField::typeName
+    ),
+    stepIndex_(-1),
+    pending_(false),
+    Pin0_(Zero),
+    Lin0_(Zero),
+    Pin_(Zero),
+    Lin_(Zero),
+    force_(Zero),
+    torque_(Zero),
+    trialTime_(mesh.time().value())
+{
+    fieldNames_.setSize(1, UName_);
+    applied_.setSize(1, false);
+
+    if (!(penalty_ > 0))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Entry 'penalty' is " << penalty_ << ": it must be positive"
+            << nl << exit(FatalIOError);
+    }
+
+    const scalar smoothingWidth =
+        coeffs_.getOrDefault<scalar>("smoothingWidth", 1);
+    if (!(smoothingWidth > 0))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Entry 'smoothingWidth' is " << smoothingWidth
+            << ": it must be positive" << nl << exit(FatalIOError);
+    }
+
+    const scalar virtualMassCoeff =
+        coeffs_.getOrDefault<scalar>("virtualMassCoeff", 1);
+    if (virtualMassCoeff < 0)
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Entry 'virtualMassCoeff' is " << virtualMassCoeff
+            << ": it must not be negative" << nl << exit(FatalIOError);
+    }
+
+    const volScalarField* rhoPtr =
+        mesh.findObject<volScalarField>(rhoName_);
+    scalar rhoRef = 0;
+    if (coeffs_.found("rhoRef"))
+    {
+        rhoRef = coeffs_.get<scalar>("rhoRef");
+    }
+    else if (rhoPtr)
+    {
+        rhoRef = gMax(rhoPtr->primitiveField());
+    }
+    if (!(rhoRef > 0))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Entry 'rhoRef' is " << rhoRef << " (and no field "
+            << rhoName_ << " gives it): it must be positive" << nl
+            << exit(FatalIOError);
+    }
+
+    // The state of a restart
+    IOdictionary state
+    (
+        IOobject
+        (
+            "rigidBodyState",
+            mesh.time().timeName(),
+            "uniform",
+            mesh,
+            IOobject::READ_IF_PRESENT,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+
+    Info<< "    rigidBodyPenalisation " << name_ << ": penalty " << penalty_
+        << ", smoothingWidth " << smoothingWidth << ", virtualMassCoeff "
+        << virtualMassCoeff << ", rhoRef " << rhoRef << endl;
+
+    body_.reset
+    (
+        new rigidBody
+        (
+            mesh,
+            coeffs_.getOrDefault<word>("properties", "rigidBodyProperties"),
+            state,
+            smoothingWidth,
+            rhoRef,
+            virtualMassCoeff
+        )
+    );
+
+    chi_.primitiveFieldRef() = body_->chi();
+    chi_.correctBoundaryConditions();
+
+    if (state.found("insideMomentum"))
+    {
+        Pin0_ = state.get<vector>("insideMomentum");
+        Lin0_ = state.get<vector>("insideAngularMomentum");
+    }
+    else if (rhoPtr && mesh.foundObject<volVectorField>(UName_))
+    {
+        insideMomentum
+        (
+            *rhoPtr,
+            mesh.lookupObject<volVectorField>(UName_),
+            Pin0_,
+            Lin0_
+        );
+    }
+
+    writePrecision_ = 12;
+    writeToFile_ = Pstream::master();
+    filePtr_ = createFile("rigidBody");
+    writeFileHeader();
+}
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::fv::rigidBodyPenalisation::~rigidBodyPenalisation()
+{
+    if (pending_)
+    {
+        commit();
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::fv::rigidBodyPenalisation::addSup
+(
+    const volScalarField& rho,
+    fvMatrix<vector>& eqn,
+    const label fieldi
+)
+{
+    checkStep();
+
+    const volVectorField& U = eqn.psi();
+    const vectorField& C = mesh_.C().primitiveField();
+    const scalarField& chi = chi_.primitiveField();
+    const scalar rEta = penalty_/mesh_.time().deltaTValue();
+
+    volScalarField::Internal coeff
+    (
+        IOobject(name_ + ":coeff", mesh_.time().timeName(), mesh_),
+        mesh_,
+        dimensionedScalar(dimDensity/dimTime, Zero)
+    );
+    volVectorField::Internal Ub
+    (
+        IOobject(name_ + ":Ub", mesh_.time().timeName(), mesh_),
+        mesh_,
+        dimensionedVector(dimVelocity, Zero)
+    );
+
+    forAll(chi, celli)
+    {
+        if (chi[celli] > 0)
+        {
+            coeff[celli] = rEta*rho[celli]*chi[celli];
+            Ub[celli] = body_->velocity(C[celli]);
+        }
+    }
+
+    eqn -= fvm::Sp(coeff, U);
+    eqn += coeff*Ub;
+}
+
+
+void Foam::fv::rigidBodyPenalisation::correct(volVectorField& U)
+{
+    checkStep();
+
+    const volScalarField& rho = mesh_.lookupObject<volScalarField>(rhoName_);
+    const vectorField& C = mesh_.C().primitiveField();
+    const scalarField& V = mesh_.V().field();
+    const scalarField& chi = chi_.primitiveField();
+    const rigidBody::kinematics& k = body_->current();
+    const scalar deltaT = mesh_.time().deltaTValue();
+    const scalar rEta = penalty_/deltaT;
+    const vector g(gravity());
+
+    vector Fpen(Zero);
+    vector Tpen(Zero);
+    scalar Min = 0;
+    vector Sin(Zero);
+    vector Pin(Zero);
+    vector Lin(Zero);
+
+    forAll(chi, celli)
+    {
+        if (chi[celli] > 0)
+        {
+            const vector r(body_->arm(C[celli], k));
+            const scalar m = chi[celli]*rho[celli]*V[celli];
+            const vector Ub(k.v + (k.omega ^ r));
+            const vector f(rEta*m*(U[celli] - Ub));
+
+            Fpen += f;
+            Tpen += (r ^ f);
+            Min += m;
+            Sin += m*r;
+            Pin += m*U[celli];
+            Lin += (r ^ (m*U[celli]));
+        }
+    }
+    reduce(Fpen, sumOp<vector>());
+    reduce(Tpen, sumOp<vector>());
+    reduce(Min, sumOp<scalar>());
+    reduce(Sin, sumOp<vector>());
+    reduce(Pin, sumOp<vector>());
+    reduce(Lin, sumOp<vector>());
+
+    force_ = Fpen - Min*g + (Pin - Pin0_)/deltaT;
+    torque_ = Tpen - (Sin ^ g) + (Lin - Lin0_)/deltaT + (k.v ^ Pin);
+    Pin_ = Pin;
+    Lin_ = Lin;
+    trialTime_ = mesh_.time().value();
+
+    body_->solve
+    (
+        force_,
+        torque_,
+        g,
+        deltaT,
+        mesh_.time().deltaT0Value(),
+        trialTime_
+    );
+    pending_ = true;
+
+    if (mesh_.time().writeTime())
+    {
+        writeState();
+    }
+}
+
+
+bool Foam::fv::rigidBodyPenalisation::read(const dictionary& dict)
+{
+    if (option::read(dict))
+    {
+        penalty_ = coeffs_.getOrDefault<scalar>("penalty", penalty_);
+        return true;
+    }
+    return false;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,261 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     | built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM is.
+Class
+    Foam::fv::rigidBodyPenalisation
+
+Description
+    Immersed rigid body by volume penalisation (Brinkman penalisation,
+    Angot, Bruneau & Fabrie 1999, Numer. Math. 81, 497-520) on the fixed
+    grid, with the body's motion coupled both ways.
+
+    The momentum equation gets the implicit source
+    \verbatim
+        - rho chi/eta (U - U_b),    U_b = v + omega x (x - c),
+        eta = deltaT/penalty
+    \endverbatim
+    with chi the body's smoothed solid fraction (rigidBody, bodyShape).  It
+    enters interFoam's UEqn through fvOptions(rho, U) as fvm::Sp: the
+    coefficient goes to the diagonal, so to UEqn.A() and rAU, and
+    rho chi/eta U_b to UEqn.H(); pEqn.H builds HbyA = rAU H and
+    U = HbyA - rAU grad(p_rgh)...: in the body rAU is about deltaT/(rho
+    penalty), the pressure cannot drive the flow and U = U_b there, as in
+    explicitPorositySource, whose resistance is also a matrix source.
+    No solver file changes.
+
+    Force and torque on the body.  The penalisation holds the fluid inside
+    the body; what it exerts on that fluid is minus F_pen,
+    \verbatim
+        F_pen = sum_cells rho chi/eta (U - U_b) V
+    \endverbatim
+    The momentum balance of the chi-weighted fluid inside the body then gives
+    the force of the outside fluid on the body's surface (pressure, viscous
+    stress and hence buoyancy) as
+    \verbatim
+        F = F_pen - M_in g + d/dt P_in,
+        M_in = sum rho chi V,  P_in = sum rho chi U V
+    \endverbatim
+    (Kempe & Froehlich 2012, J. Comput. Phys. 231, 3663-3684, eq. 13),
+    and likewise the torque about the centre c,
+    \verbatim
+        T = T_pen - S_in x g + d/dt L_in + v x P_in,
+        S_in = sum rho chi (x - c) V,  L_in = sum rho chi (x - c) x U V
+    \endverbatim
+    Gravity and buoyancy: interFoam carries gravity as -gh grad(rho) in the
+    pressure equation, so neither F_pen nor the pressure alone is the
+    buoyancy.  In still water around a body at rest F_pen = 0 (nothing to
+    hold) and F = -M_in g: the weight of the fluid the body displaces, which
+    is the buoyancy; with the body's weight m g added (rigidBody, with m =
+    density sum chi V on the same cells) the net force is (m - M_in) g,
+    zero at neutral buoyancy.  If the fluid inside differs from the outside
+    (air carried under water), F_pen carries the pressure difference.  The
+    test tests/test_rigid_body.py checks both.
+
+    Time stepping.  During a step the body is where it was at the start of
+    the step (chi and U_b fixed).  Every fvOptions.correct(U) (after each
+    pressure corrector) computes F, T and the body's state at the end of the
+    step by sixDoFRigidBodyMotion from the state of the start of the step;
+    the last call of the step holds the final values.  The first source
+    assembly of the next step accepts that state, writes a line to
+    postProcessing/rigidBody/<startTime>/rigidBody.dat and recomputes chi.
+    At write times the end-of-step state goes to <time>/uniform/
+    rigidBodyState (full precision, read back on restart, so the body
+    continues exactly) and chi of that state to <time>/chi.  Sums are over
+    all processors (reduce), and sixDoFRigidBodyMotion integrates on the
+    master and scatters the state, so every processor moves the body the
+    same way.
+
+    Defaults.  penalty 1e4: inside the body the slip U - U_b is about
+    deltaT f/(rho penalty) for a net force density f, i.e. 1e-4 of the
+    velocity change a free fluid would get in the step (water inside); air
+    inside under water (f/rho ~ 1000 g) slips ~ 1e-3 m/s at deltaT 1e-3 s.
+    Larger penalties make the pressure matrix stiffer inside the body without
+    a visible gain.  smoothingWidth 1: chi goes from 1 to 0 over one cell
+    width.  virtualMassCoeff 1: stabilises the lagged added mass of up to
+    rhoRef V (a cylinder's; a sphere's is half of it) for any density ratio
+    and cancels in a steady motion.  rhoRef: the largest density in the
+    domain at the start (the liquid's).
+
+    The particles of sphCloud do not collide with the body yet: they can use
+    rigidBody::nearestSurface() (inside or not, nearest surface point,
+    outward normal, body velocity), reached through body() or the registry
+    (object "rigidBody" of the mesh).
+
+Usage
+    system/controlDict: libs ("librigidBodies.so");
+    system/fvOptions:
+    \verbatim
+    body
+    {
+        type            rigidBodyPenalisation;
+        active          yes;
+
+        rigidBodyPenalisationCoeffs
+        {
+            properties      rigidBodyProperties;  // constant/<properties>
+            U               U;
+            rho             rho;
+            penalty         1e4;        // eta = deltaT/penalty
+            smoothingWidth  1;          // chi smoothing [cell widths]
+            virtualMassCoeff 1;
+            // rhoRef       1000;       // default: max(rho) at the start
+        }
+    }
+    \endverbatim
+    and constant/rigidBodyProperties as described in rigidBody.H.
+
+SourceFiles
+    rigidBodyPenalisation.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef rigidBodyPenalisation_H
+#define rigidBodyPenalisation_H
+
+#include "fvOption.H"
+#include "writeFile.H"
+#include "rigidBody.H"
+#include "volFields.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace fv
+{
+
+/*---------------------------------------------------------------------------*\
+                    Class rigidBodyPenalisation Declaration
+\*---------------------------------------------------------------------------*/
+
+class rigidBodyPenalisation
+:
+    public option,
+    public functionObjects::writeFile
+{
+    // Private Data
+
+        //- Names of the velocity and density fields
+        word UName_;
+        word rhoName_;
+
+        //- eta = deltaT/penalty
+        scalar penalty_;
+
+        //- The body
+        autoPtr<rigidBody> body_;
+
+        //- Solid fraction of the current step
+        volScalarField chi_;
+
+        //- Time index of the step whose body state is current
+        label stepIndex_;
+
+        //- Has solve() given an end-of-step state not yet accepted?
+        bool pending_;
+
+        //- Momentum and angular momentum of the fluid inside the body at
+        //  the end of the last accepted step, and of the current one
+        vector Pin0_;
+        vector Lin0_;
+        vector Pin_;
+        vector Lin_;
+
+        //- Fluid force and torque of the current step
+        vector force_;
+        vector torque_;
+
+        //- End time of the current step
+        scalar trialTime_;
+
+
+    // Private Member Functions
+
+        //- Gravity from the registry (zero if there is none)
+        vector gravity() const;
+
+        //- Momentum and angular momentum of the fluid inside the body
+        void insideMomentum
+        (
+            const volScalarField& rho,
+            const volVectorField& U,
+            vector& P,
+            vector& L
+        ) const;
+
+        //- Accept the pending state, log it, update chi for a new step
+        void checkStep();
+
+        //- Accept the pending end-of-step state and log it
+        void commit();
+
+        //- Write the end-of-step state and its chi (write times)
+        void writeState() const;
+
+        //- The column header of rigidBody.dat
+        void writeFileHeader();
+
+
+public:
+
+    //- Runtime type information
+    TypeName("rigidBodyPenalisation");
+
+
+    // Constructors
+
+        //- Construct from components
+        rigidBodyPenalisation
+        (
+            const word& name,
+            const word& modelType,
+            const dictionary& dict,
+            const fvMesh& mesh
+        );
+
+
+    //- Destructor: accepts and logs the last step
+    virtual ~rigidBodyPenalisation();
+
+
+    // Member Functions
+
+        //- The body
+        const rigidBody& body() const
+        {
+            return *body_;
+        }
+
+        //- Penalisation source for the momentum equation with density
+        virtual void addSup
+        (
+            const volScalarField& rho,
+            fvMatrix<vector>& eqn,
+            const label fieldi
+        );
+
+        //- After each velocity correction: force, torque, end-of-step state
+        virtual void correct(volVectorField& U);
+
+        //- Read the coefficients
+        virtual bool read(const dictionary& dict);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace fv
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
