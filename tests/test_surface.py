@@ -206,6 +206,45 @@ def test_flat_surface_refines_interface_layer(cubes):
     assert m["flatHeightError"] < 0.02
 
 
+@pytest.fixture(scope="module")
+def split_cube(tmp_path_factory):
+    """16^3 cube with the half x < 0.5 refined by refineMesh: the layer of
+    cells next to the refined half are polyhedra (split faces, hanging
+    points), not hexahedra."""
+    case = make_cube(tmp_path_factory.mktemp("split") / "cube", 16)
+    (case / "system/topoSetDict").write_text(
+        FOAM_HEADER.format("topoSetDict")
+        + "actions ({ name c0; type cellSet; action new; "
+        "source boxToCell; box (0 0 0) (0.5 1 1); });\n"
+    )
+    (case / "system/refineMeshDict").write_text(
+        FOAM_HEADER.format("refineMeshDict")
+        + "set c0; coordinateSystem global;\n"
+        "globalCoeffs { tan1 (1 0 0); tan2 (0 1 0); }\n"
+        "directions (tan1 tan2 normal); useHexTopology true;\n"
+        "geometricCut false; writeMesh false;\n"
+    )
+    run(["topoSet"], cwd=case)
+    run(["refineMesh", "-overwrite"], cwd=case)
+    return case
+
+
+@pytest.mark.parametrize("mode", MODES)
+def test_non_hex_cells_fall_back_closed(split_cube, mode):
+    """Polyhedral cells are not refined: the surface runs through them on
+    the coarse field, says so, and still closes without cracks."""
+    m = measure(split_cube, "-mode", mode, "-refinement", 2,
+                "-radius", RADIUS, check=False)
+    print(f"{mode}: volume error {m['volumeError']:+.4%}, "
+          f"area error {m['areaError']:+.4%} with polyhedra")
+    assert "are not hexahedra" in m["output"]
+    assert m["badEdges"] == 0
+    assert m["splatVolume"] == pytest.approx(m["particleVolume"],
+                                             rel=1e-12, abs=0)
+    assert abs(m["volumeError"]) < 0.02
+    assert abs(m["areaError"]) < 0.05
+
+
 # ---------------------------------------------------------------------------
 # The utility
 

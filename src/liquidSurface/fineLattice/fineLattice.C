@@ -247,6 +247,192 @@ void Foam::fineLattice::buildNodes()
         }
     }
 
+    // Active cells that are not hexahedra keep the coarse field: a centre
+    // node (the cell value) joined to their faces, which are subdivided
+    // like the fine faces of the hex neighbours and share their nodes, so
+    // the surface has no crack where the two meet
+    polyTets_.clear();
+    extraNodes_.clear();
+    extraKeys_.clear();
+    centreNodes_.clear();
+    faceCentreNodes_.clear();
+
+    const faceList& faces = mesh_.faces();
+    const cellList& meshCells = mesh_.cells();
+    const label r2 = r_*r_;
+
+    // Node of sorted (label, weight) pairs, found or made
+    DynamicList<labelPair> pairs;
+    auto keyNode = [&]() -> label
+    {
+        std::sort
+        (
+            pairs.begin(),
+            pairs.end(),
+            [](const labelPair& a, const labelPair& b)
+            {
+                return a.first() < b.first();
+            }
+        );
+        nodeKey key(-1);
+        point x(Zero);
+        label nPair = 0;
+        for (const labelPair& pr : pairs)
+        {
+            if (pr.second() == 0)
+            {
+                continue;
+            }
+            key[2*nPair] = pr.first();
+            key[2*nPair + 1] = pr.second();
+            x += scalar(pr.second())*pts[pr.first()];
+            ++nPair;
+        }
+        const auto iter = shared.cfind(key);
+        if (iter.found())
+        {
+            return *iter;
+        }
+        const label id = points_.size();
+        points_.append(x/r3);
+        shared.insert(key, id);
+        extraNodes_.append(id);
+        extraKeys_.append(key);
+        return id;
+    };
+
+    FixedList<label, 4> tet;
+    auto addTri = [&](const label a, const label b, const label c)
+    {
+        tet[1] = a;
+        tet[2] = b;
+        tet[3] = c;
+        polyTets_.append(tet);
+    };
+
+    for (const label celli : nonHexActive_)
+    {
+        tet[0] = points_.size();
+        points_.append(mesh_.cellCentres()[celli]);
+        centreNodes_.append(labelPair(tet[0], celli));
+
+        for (const label facei : meshCells[celli])
+        {
+            const face& f = faces[facei];
+
+            if (f.size() == 4)
+            {
+                labelList ids(n1*n1);
+                for (label j = 0; j <= r_; ++j)
+                {
+                    for (label i = 0; i <= r_; ++i)
+                    {
+                        pairs.clear();
+                        pairs.append(labelPair(f[0], (r_ - i)*(r_ - j)*r_));
+                        pairs.append(labelPair(f[1], i*(r_ - j)*r_));
+                        pairs.append(labelPair(f[2], i*j*r_));
+                        pairs.append(labelPair(f[3], (r_ - i)*j*r_));
+                        ids[i + n1*j] = keyNode();
+                    }
+                }
+                for (label j = 0; j < r_; ++j)
+                {
+                    for (label i = 0; i < r_; ++i)
+                    {
+                        const label q[4] =
+                        {
+                            ids[i + n1*j], ids[i + 1 + n1*j],
+                            ids[i + 1 + n1*(j + 1)], ids[i + n1*(j + 1)]
+                        };
+                        // Diagonal through the lowest node id, as the
+                        // fine cubes of a hex neighbour cut this face
+                        label m = 0;
+                        for (label k = 1; k < 4; ++k)
+                        {
+                            if (q[k] < q[m])
+                            {
+                                m = k;
+                            }
+                        }
+                        addTri(q[m], q[(m + 1) % 4], q[(m + 2) % 4]);
+                        addTri(q[m], q[(m + 2) % 4], q[(m + 3) % 4]);
+                    }
+                }
+            }
+            else if (f.size() == 3)
+            {
+                labelList ids(n1*n1, -1);
+                for (label j = 0; j <= r_; ++j)
+                {
+                    for (label i = 0; i + j <= r_; ++i)
+                    {
+                        pairs.clear();
+                        pairs.append(labelPair(f[0], (r_ - i - j)*r2));
+                        pairs.append(labelPair(f[1], i*r2));
+                        pairs.append(labelPair(f[2], j*r2));
+                        ids[i + n1*j] = keyNode();
+                    }
+                }
+                for (label j = 0; j < r_; ++j)
+                {
+                    for (label i = 0; i + j < r_; ++i)
+                    {
+                        addTri
+                        (
+                            ids[i + n1*j], ids[i + 1 + n1*j],
+                            ids[i + n1*(j + 1)]
+                        );
+                        if (i + j + 1 < r_)
+                        {
+                            addTri
+                            (
+                                ids[i + 1 + n1*j], ids[i + 1 + n1*(j + 1)],
+                                ids[i + n1*(j + 1)]
+                            );
+                        }
+                    }
+                }
+            }
+            else
+            {
+                // Polygon: fan from a face-centre node to its subdivided
+                // edges
+                nodeKey key(-1);
+                key[0] = -2 - facei;
+                label centre;
+                const auto iter = shared.cfind(key);
+                if (iter.found())
+                {
+                    centre = *iter;
+                }
+                else
+                {
+                    centre = points_.size();
+                    points_.append(mesh_.faceCentres()[facei]);
+                    shared.insert(key, centre);
+                    faceCentreNodes_.append(labelPair(centre, facei));
+                }
+
+                forAll(f, k)
+                {
+                    label prev = -1;
+                    for (label t = 0; t <= r_; ++t)
+                    {
+                        pairs.clear();
+                        pairs.append(labelPair(f[k], (r_ - t)*r2));
+                        pairs.append(labelPair(f.nextLabel(k), t*r2));
+                        const label id = keyNode();
+                        if (prev >= 0)
+                        {
+                            addTri(centre, prev, id);
+                        }
+                        prev = id;
+                    }
+                }
+            }
+        }
+    }
+
     // Dual volumes: an eighth of each sub-cell to each of its corners
     volumes_.setSize(points_.size());
     volumes_ = Zero;
@@ -282,6 +468,7 @@ void Foam::fineLattice::pointsToNodes
     const scalar r3 = scalar(r_*r_*r_);
 
     f.setSize(points_.size());
+    f = Zero;
 
     forAll(cells_, ci)
     {
@@ -303,6 +490,51 @@ void Foam::fineLattice::pointsToNodes
                 }
             }
         }
+    }
+
+    // Nodes of the faces of non-hex cells, face and cell centres
+    forAll(extraNodes_, i)
+    {
+        const nodeKey& key = extraKeys_[i];
+        scalar v = 0;
+        for (label k = 0; k < 4 && key[2*k] >= 0; ++k)
+        {
+            v += key[2*k + 1]*pointValues[key[2*k]];
+        }
+        f[extraNodes_[i]] = v/r3;
+    }
+    for (const labelPair& fc : faceCentreNodes_)
+    {
+        const face& fa = mesh_.faces()[fc.second()];
+        scalar v = 0;
+        for (const label pointi : fa)
+        {
+            v += pointValues[pointi];
+        }
+        f[fc.first()] = v/fa.size();
+    }
+    for (const labelPair& cc : centreNodes_)
+    {
+        const labelList& cp = mesh_.cellPoints()[cc.second()];
+        scalar v = 0;
+        for (const label pointi : cp)
+        {
+            v += pointValues[pointi];
+        }
+        f[cc.first()] = v/cp.size();
+    }
+}
+
+
+void Foam::fineLattice::setCentres
+(
+    const scalarField& cellValues,
+    scalarField& f
+) const
+{
+    for (const labelPair& cc : centreNodes_)
+    {
+        f[cc.first()] = cellValues[cc.second()];
     }
 }
 
@@ -332,7 +564,8 @@ Foam::fineLattice::fineLattice
     gridFraction_(),
     particleFraction_(),
     conservationError_(0),
-    nLostParticles_(0)
+    nLostParticles_(0),
+    polyLiquid_()
 {
     if (r_ < 1)
     {
@@ -423,6 +656,7 @@ void Foam::fineLattice::interpolate(const volScalarField& alpha)
        .primitiveField()
     );
     pointsToNodes(P, gridFraction_);
+    setCentres(alpha.primitiveField(), gridFraction_);
 
     // Conservation of the fine field (dual-volume integral) over the
     // refined cells, relative to their liquid volume
@@ -455,6 +689,15 @@ void Foam::fineLattice::splat
         refinedIndex[cells_[ci]] = ci;
     }
 
+    // Particles in non-hex cells go to their coarse cell
+    labelList polyIndex(mesh_.nCells(), -1);
+    forAll(nonHexActive_, i)
+    {
+        polyIndex[nonHexActive_[i]] = i;
+    }
+    polyLiquid_.setSize(nonHexActive_.size());
+    polyLiquid_ = Zero;
+
     labelList stamp(points_.size(), -1);
     bitSet visited(mesh_.nCells());
     DynamicList<label> found;
@@ -467,6 +710,11 @@ void Foam::fineLattice::splat
         if (celli < 0)
         {
             ++nLostParticles_;
+            continue;
+        }
+        if (polyIndex[celli] >= 0)
+        {
+            polyLiquid_[polyIndex[celli]] += particleVolumes[parti];
             continue;
         }
         const point& x = particlePositions[parti];
@@ -605,6 +853,12 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
             min(alpha[celli]*V[celli] + particleV*V[celli]/r3/8.0, V[celli]);
         alphaTotal[celli] = liquid[ci]/V[celli];
     }
+    forAll(nonHexActive_, i)
+    {
+        const label celli = nonHexActive_[i];
+        const scalar pv = polyLiquid_.size() ? polyLiquid_[i] : 0;
+        alphaTotal[celli] = min(alpha[celli] + pv/V[celli], 1);
+    }
     alphaTotal.correctBoundaryConditions();
 
     // The particles predominate: their own fraction is kept and the grid
@@ -620,11 +874,21 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
         );
         const scalarField Pgrid(vpi.interpolate(alpha)().primitiveField());
 
-        // Presence of grid liquid around each point
+        // Presence of grid liquid around each point; the coarse field
+        // counts in full at the points of non-hex cells
         scalarField share(nPoints, Zero);
         forAll(share, pointi)
         {
             if (Pgrid[pointi] > pureTol)
+            {
+                share[pointi] = 1;
+            }
+        }
+        scalarField cellShare(pos(alpha.primitiveField() - pureTol));
+        for (const label celli : nonHexActive_)
+        {
+            cellShare[celli] = 1;
+            for (const label pointi : mesh_.cellPoints()[celli])
             {
                 share[pointi] = 1;
             }
@@ -634,6 +898,8 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
         scalarField gShare;
         pointsToNodes(Ptotal, gTotal);
         pointsToNodes(share, gShare);
+        setCentres(alphaTotal.primitiveField(), gTotal);
+        setCentres(cellShare, gShare);
         f.setSize(nNodes);
         forAll(f, n)
         {
@@ -755,7 +1021,7 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
 
 Foam::scalar Foam::fineLattice::particleVolume() const
 {
-    scalar s = 0;
+    scalar s = sum(polyLiquid_);
     forAll(particleFraction_, n)
     {
         s += particleFraction_[n]*volumes_[n];

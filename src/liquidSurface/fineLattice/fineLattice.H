@@ -30,8 +30,14 @@ Description
     value (a point neighbour differs), or when it overlaps the support of a
     particle kernel or is a point neighbour of such a cell.  Every other
     cell has a constant fine field equal to its coarse value, so no surface
-    can pass through it and nothing is done there.  Non-hex cells are not
-    refined: they keep the coarse value, are counted and reported.
+    can pass through it and nothing is done there.  Active cells that are
+    not hexahedra are not refined but fall back to the coarse field: a
+    centre node with the cell value, joined by tetrahedra to their faces,
+    whose point values are interpolated (bilinear on quads, barycentric on
+    triangles, a centre fan on polygons) on the same subdivision as the
+    faces of hex neighbours, sharing their nodes: the surface runs through
+    them coarsely and without cracks.  They are counted and reported;
+    a particle inside one adds its volume to that cell's coarse liquid.
 
     Step 1, grid fractions: the fine field is the trilinear interpolant, in
     each hex cell, of the volPointInterpolation of alpha.  It is continuous
@@ -141,6 +147,19 @@ private:
         //- Per refined cell: its (r+1)^3 node ids, i fastest
         labelListList cellNodes_;
 
+        //- Tetrahedra (centre node, face triangle) of the non-hex cells
+        DynamicList<FixedList<label, 4>> polyTets_;
+
+        //- Nodes made for the faces of non-hex cells, and their keys
+        DynamicList<label> extraNodes_;
+        DynamicList<nodeKey> extraKeys_;
+
+        //- Centre nodes of the non-hex cells (node, cell)
+        DynamicList<labelPair> centreNodes_;
+
+        //- Centre nodes of their polygonal faces (node, face)
+        DynamicList<labelPair> faceCentreNodes_;
+
         //- Node positions
         DynamicField<point> points_;
 
@@ -159,6 +178,9 @@ private:
 
         //- Particles lost (outside the mesh or no hex cell in reach)
         label nLostParticles_;
+
+        //- Particle volume in each non-hex active cell (coarse fallback)
+        scalarField polyLiquid_;
 
 
     // Private Member Functions
@@ -198,7 +220,11 @@ private:
             const scalar z
         ) const;
 
-        //- Evaluate point values trilinearly on the nodes
+        //- Set the centre nodes of the non-hex cells to cell values
+        void setCentres(const scalarField& cellValues, scalarField& f) const;
+
+        //- Evaluate point values trilinearly on the nodes (non-hex cells:
+        //  bilinear or barycentric on their faces, averages at the centres)
         void pointsToNodes(const scalarField& pointValues, scalarField& f)
             const;
 
@@ -261,6 +287,12 @@ public:
             const labelList& nonHexActiveCells() const
             {
                 return nonHexActive_;
+            }
+
+            //- Tetrahedra (centre, face triangle) of the non-hex cells
+            const UList<FixedList<label, 4>>& polyTets() const
+            {
+                return polyTets_;
             }
 
             const labelList& cells() const

@@ -254,6 +254,21 @@ Foam::latticeIsoSurface::latticeIsoSurface
         }
     }
 
+    // Non-hex cells: their own tetrahedra on the coarse field
+    tetVertex tv[4];
+    for (const FixedList<label, 4>& t : lattice.polyTets())
+    {
+        for (label m = 0; m < 4; ++m)
+        {
+            const label n = t[m];
+            tv[m].id = n;
+            tv[m].x = nodePoints[n];
+            tv[m].v = mag(f[n] - iso) < 1e-10 ? iso - 1e-10 : f[n];
+            tet[m] = &tv[m];
+        }
+        cutter.march(tet);
+    }
+
     cutter.transfer(points_, faces_);
 
     faceNormals_.setSize(faces_.size());

@@ -122,8 +122,9 @@ void Foam::liquidSurface::report(Ostream& os) const
     {
         WarningInFunction
             << lat.nonHexActiveCells().size()
-            << " interface cells are not hexahedra: they are not refined,"
-            << " keep the coarse field, and the surface is missing there"
+            << " active cells are not hexahedra: they are not refined,"
+            << " the surface runs through them on the coarse field"
+            << " (cell value at the centre, point values on the faces)"
             << endl;
     }
     if (lat.nLostParticles())

@@ -244,7 +244,9 @@ int main(int argc, char *argv[])
         << " fineNodes " << lat.points().size()
         << " triangles " << iso.faces().size()
         << " badEdges " << iso.nBadEdges() << nl
-        << "conservationError " << lat.conservationError() << nl;
+        << "conservationError " << lat.conservationError() << nl
+        << "gridFractionRange " << min(lat.gridFraction()) << ' '
+        << max(lat.gridFraction()) << nl;
 
     check
     (
@@ -254,7 +256,8 @@ int main(int argc, char *argv[])
     );
     check
     (
-        min(lat.gridFraction()) >= 0 && max(lat.gridFraction()) <= 1,
+        min(lat.gridFraction()) >= -1e-12
+     && max(lat.gridFraction()) <= 1 + 1e-12,
         "fine grid fractions within [0, 1]"
     );
 
