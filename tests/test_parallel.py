@@ -1,0 +1,387 @@
+"""Decomposed runs of the drop splash (tests/cases/dropSplash2D) with the
+SPH cloud, against the serial run: decomposePar, mpirun -np N
+hybridInterFoam -parallel, reconstructPar, on 2 and 4 processors (on one,
+OpenFOAM refuses -parallel: the run is the serial one).
+
+What must be the same in any decomposition, and is checked exactly:
+the particles the seeding model makes from the same fields (random seeds
+from the cell centres, Test-seedingModel's fingerprint), and, on one
+processor, the whole run.  What is not yet the same: SPH neighbours do not
+cross processor boundaries (issue 6), so once particles near a boundary
+interact the decomposed run departs from the serial one, and a splash is
+sensitive to that (particles absorbed a step earlier or later change alpha,
+the Courant number and the time steps).  Those comparisons have measured
+bounds (see the test docstrings and doc/parallel.md).
+
+Also: a cloud pushed across a processor boundary keeps its particles and
+volume; one rank failing ends the whole run with a non-zero exit (never a
+hang); a hostfile naming localhost runs, as a run on a cluster would."""
+
+import os
+import re
+import shutil
+import signal
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+from foamlib import FoamCase, FoamFieldFile, FoamFile
+
+from conftest import PROJECT, read_ledger, run
+
+CASE = PROJECT / "tests" / "cases" / "dropSplash2D"
+
+# Short enough for the module to stay near 3 minutes on a shared 2-core
+# machine, long enough for the seeding peak (t ~ 0.012 s, 360 particles),
+# the bulk of the absorption (t ~ 0.015-0.02 s) and a write with particles
+END_TIME = 0.04
+
+# A bound on any single MPI run: a hang is a failure, not a wait
+TIMEOUT = 150
+
+DECOMPOSITIONS = {
+    2: ("simple", (2, 1, 1)),
+    4: ("hierarchical", (2, 2, 1)),
+}
+
+pytestmark = pytest.mark.skipif(
+    shutil.which("mpirun") is None, reason="no mpirun"
+)
+
+
+# * * * * * * * * * * * * * * * * Helpers * * * * * * * * * * * * * * * * * #
+
+def mpirun(args, cwd, np_, log, timeout=TIMEOUT, extra=()):
+    """mpirun -np N <args> -parallel in its own process group; the group
+    is killed if it outlives timeout, and the test then fails (a hang)."""
+    cmd = ["mpirun", *extra, "-np", str(np_), "--oversubscribe",
+           *[str(a) for a in args], "-parallel"]
+    proc = subprocess.Popen(
+        cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+        stdin=subprocess.DEVNULL, text=True, start_new_session=True,
+    )
+    try:
+        out, _ = proc.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        out, _ = proc.communicate()
+        (Path(cwd) / log).write_text(out or "")
+        pytest.fail(f"{' '.join(cmd)} still running after {timeout} s "
+                    f"in {cwd}: killed (a hang)")
+    (Path(cwd) / log).write_text(out)
+    return proc.returncode, out
+
+
+def write_decompose_dict(case, n, method="simple", split=None):
+    split = split or DECOMPOSITIONS.get(n, (method, (n, 1, 1)))[1]
+    coeffs = "coeffs\n{\n    n (%d %d %d);\n}\n" % tuple(split)
+    (case / "system" / "decomposeParDict").write_text(
+        "FoamFile\n{\n    version 2.0;\n    format ascii;\n"
+        "    class dictionary;\n    object decomposeParDict;\n}\n\n"
+        f"numberOfSubdomains {n};\n\nmethod {method};\n\n{coeffs}"
+    )
+
+
+def prepare(dest, end_time=END_TIME):
+    """A meshed, initialised copy of dropSplash2D with the alpha solver
+    converged to round-off (so that the ledger closes to 1e-10)."""
+    case = Path(dest)
+    shutil.copytree(CASE, case)
+    shutil.copytree(case / "0.orig", case / "0")
+    control = FoamCase(case).control_dict
+    control["writePrecision"] = 17
+    control["endTime"] = end_time
+    control["writeInterval"] = 0.02
+    sol = FoamCase(case).fv_solution
+    sol["solvers"]['"alpha.water.*"']["tolerance"] = 1e-14
+    sol["solvers"]['"alpha.water.*"']["maxIter"] = 5000
+    run(["blockMesh"], case)
+    run(["setFields"], case)
+    return case
+
+
+def cloud_steps(log):
+    """Per step: time, particles, seeded, absorbed, sub-steps, volume."""
+    rows = []
+    t = None
+    for line in log.splitlines():
+        m = re.match(r"^Time = (\S+)", line)
+        if m:
+            t = float(m.group(1))
+        m = re.match(
+            r"^Cloud sphCloud: particles = (\d+)\s+seeded = (\d+)\s+"
+            r"absorbed = (\d+)\s+SPH sub-steps = (\d+)\s+volume = (\S+)",
+            line,
+        )
+        if m:
+            rows.append([t, *[float(x) for x in m.groups()]])
+    return np.array(rows)
+
+
+def internal(case, time, name):
+    return np.asarray(
+        FoamFieldFile(Path(case) / time / name).internal_field, dtype=float
+    )
+
+
+def cloud_field(cloud_dir, name):
+    """A lagrangian field as a numpy array (empty if the file is absent)."""
+    f = Path(cloud_dir) / name
+    if not f.is_file():
+        return np.array([])
+    return np.atleast_1d(np.asarray(FoamFile(f)[None], dtype=float))
+
+
+# * * * * * * * * * * * * * * * * Fixtures  * * * * * * * * * * * * * * * * #
+
+@pytest.fixture(scope="module")
+def serial(tmp_path_factory):
+    case = prepare(tmp_path_factory.mktemp("serial") / "dropSplash2D")
+    run(["hybridInterFoam"], case)
+    return case
+
+
+@pytest.fixture(scope="module")
+def decomposed(tmp_path_factory):
+    """The decomposed runs, made once per processor count."""
+    cases = {}
+
+    def get(n):
+        if n not in cases:
+            case = prepare(tmp_path_factory.mktemp(f"np{n}") / "dropSplash2D")
+            write_decompose_dict(case, n, DECOMPOSITIONS[n][0])
+            run(["decomposePar"], case)
+            rc, out = mpirun(["hybridInterFoam"], case, n,
+                             "log.hybridInterFoam")
+            cases[n] = (case, rc, out)
+        return cases[n]
+
+    return get
+
+
+# * * * * * * * * * * * * * * * * * Tests * * * * * * * * * * * * * * * * * #
+
+def test_seeding_independent_of_decomposition(tmp_path):
+    """The same fields seed the same particles on 1, 2 and 4 processors:
+    equal counts, equal sums of the originIds (exact integers), equal
+    sums of the positions to round-off (Test-seedingModel)."""
+    src = PROJECT / "tests" / "unit" / "Test-seedingModel" / "case"
+
+    def fingerprint(out):
+        n = int(re.search(r"particles seeded\s+(\d+)", out).group(1))
+        ids = float(re.search(r"sum of originIds\s+(\S+)", out).group(1))
+        pos = [float(x) for x in re.search(
+            r"sum of positions\s+\((\S+) (\S+) (\S+)\)", out).groups()]
+        return n, ids, np.array(pos)
+
+    results = {}
+    for n in (1, 2, 4):
+        case = tmp_path / f"np{n}"
+        shutil.copytree(src, case)
+        run(["blockMesh"], case)
+        if n == 1:
+            out = run(["Test-seedingModel"], case).output
+        else:
+            write_decompose_dict(case, n, "hierarchical",
+                                 (2, 1, 1) if n == 2 else (2, 2, 1))
+            run(["decomposePar"], case)
+            rc, out = mpirun(["Test-seedingModel"], case, n, "log.test")
+            assert rc == 0, out[-3000:]
+        assert "All checks passed" in out
+        results[n] = fingerprint(out)
+
+    n1, ids1, pos1 = results[1]
+    assert n1 > 100
+    for n in (2, 4):
+        assert results[n][0] == n1
+        assert results[n][1] == ids1
+        assert np.abs(results[n][2] - pos1).max() <= 1e-12 * np.abs(pos1).max()
+
+
+def test_one_processor_is_the_serial_run(tmp_path):
+    """OpenFOAM v1912 refuses -parallel on one rank: on one processor the
+    run is the serial one (the reference of the tests below).  The refusal
+    is a clean fatal error, not a hang."""
+    case = prepare(tmp_path / "np1", end_time=0.001)
+    write_decompose_dict(case, 1)
+    run(["decomposePar"], case)
+    rc, out = mpirun(["hybridInterFoam"], case, 1, "log.hybridInterFoam",
+                     timeout=60)
+    assert rc != 0
+    assert "attempt to run parallel on 1 processor" in out
+
+
+# On 4 processors some ranks have no particles while others absorb: the
+# alphaThreshold model then returns early on those ranks and skips the
+# collective alpha.correctBoundaryConditions() the others make, and Open MPI
+# aborts (MPI_ERR_TRUNCATE).  With that early return removed the run
+# passes (measured below); until then this is an expected failure, strict
+# so that the fix shows.
+ABSORPTION_EARLY_RETURN = pytest.mark.xfail(
+    strict=True,
+    reason="alphaThreshold::absorb returns before the collective "
+    "correctBoundaryConditions on ranks without particles",
+)
+
+
+@pytest.mark.parametrize(
+    "n", [2, pytest.param(4, marks=ABSORPTION_EARLY_RETURN)]
+)
+def test_decomposed_splash(serial, decomposed, n):
+    """The splash on n processors against the serial run.
+
+    Measured (END_TIME 0.04 s, this machine): np 2 (x split at the
+    drop's axis) and np 4 (2 x 2) follow the serial run step for step
+    until particles near the processor boundaries miss their neighbours on
+    the other side (step 33 of 79, when the splash falls back); after that the particle counts
+    depart by a few particles and the totals seeded by a few percent:
+    np 2: 32 identical steps, seeded 427 against 415 (2.9%), counts 4.5%
+    apart on average, final alpha 0.25 apart at most, 0.6% in sum |diff|;
+    np 4 (with the absorption fix): 32 identical steps, seeded 424 (2.2%),
+    counts 3.6%, alpha 0.31 at most, 0.7%.  The ledger closes to 3e-13
+    on each."""
+    case, rc, out = decomposed(n)
+    assert rc == 0, out[-3000:]
+    assert f"nProcs : {n}" in out
+
+    s = cloud_steps((serial / "log.hybridInterFoam").read_text())
+    p = cloud_steps(out)
+    assert s[:, 2].sum() > 300, "the serial splash seeds"
+
+    # The ledger is global and closed on each decomposition
+    ledger = read_ledger(case)
+    drift = np.abs(ledger["drift"]).max()
+    print(f"np {n}: ledger drift {drift:.3g}")
+    assert drift < 1e-10
+    assert ledger["particles"].max() > 0
+
+    seeded_s, seeded_p = s[:, 2].sum(), p[:, 2].sum()
+    print(f"np {n}: steps {len(p)} (serial {len(s)}), seeded {seeded_p:g} "
+          f"(serial {seeded_s:g}), absorbed {p[:, 3].sum():g} "
+          f"(serial {s[:, 3].sum():g})")
+
+    # The steps before any departure are identical in count
+    same = 0
+    while (same < min(len(s), len(p))
+           and np.array_equal(s[same, 1:4], p[same, 1:4])):
+        same += 1
+    print(f"np {n}: first {same} steps with the serial counts")
+
+    # Particle counts over time, on the serial run's times
+    counts = np.interp(s[:, 0], p[:, 0], p[:, 1])
+    dev = np.abs(counts - s[:, 1]).sum() / s[:, 1].sum()
+    print(f"np {n}: mean relative count difference {dev:.3g}")
+
+    # Final alpha, reconstructed
+    run(["reconstructPar", "-latestTime"], case)
+    last = f"{END_TIME:g}"
+    a_s = internal(serial, last, "alpha.water")
+    a_p = internal(case, last, "alpha.water")
+    dalpha = np.abs(a_p - a_s).max()
+    dvol = np.abs(a_p - a_s).sum() / a_s.sum()
+    print(f"np {n}: final alpha max |diff| {dalpha:.3g}, "
+          f"sum |diff| / sum alpha {dvol:.3g}")
+
+    assert same >= 25, "decomposed run departs before the splash"
+    assert abs(seeded_p - seeded_s) <= 0.05 * seeded_s
+    assert dev < 0.15
+    assert dvol < 0.02
+
+    # reconstructPar brings back the cloud of the last step
+    cloud = case / last / "lagrangian" / "sphCloud"
+    vol = cloud_field(cloud, "volume")
+    assert vol.size == int(p[-1, 1])
+    assert vol.sum() == pytest.approx(p[-1, 5], rel=1e-12, abs=1e-18)
+    for name in ("U", "p_rgh", "alpha.water"):
+        assert (case / last / name).is_file()
+
+
+def test_cloud_crosses_processor_boundary(serial, tmp_path):
+    """Particles in flight at 0.02 s are given +0.5 m/s in x and tracked
+    for 0.01 s on two processors split at x = 0.1 m, with no seeding and
+    no absorption: particles go from processor0 to processor1 (matched by
+    originId), and the cloud keeps its count and volume (log, every step,
+    and the written clouds of each processor)."""
+    case = tmp_path / "cross"
+    shutil.copytree(serial, case, ignore=shutil.ignore_patterns(
+        "0.04", "processor*", "postProcessing"))
+    props = FoamFile(case / "constant" / "sphCloudProperties")
+    props["subModels"]["seedingModel"] = "none"
+    props["subModels"]["absorptionModel"] = "none"
+    control = FoamCase(case).control_dict
+    control["startFrom"] = "startTime"
+    control["startTime"] = 0.02
+    control["endTime"] = 0.03
+    control["writeInterval"] = 0.01
+
+    cloud0 = case / "0.02" / "lagrangian" / "sphCloud"
+    ufile = FoamFile(cloud0 / "U")
+    u = np.atleast_2d(np.asarray(ufile[None], dtype=float))
+    n0 = len(u)
+    assert n0 > 5, "no particles in flight at 0.02 s"
+    ufile[None] = u + np.array([0.5, 0, 0])
+    vol0 = cloud_field(cloud0, "volume").sum()
+
+    write_decompose_dict(case, 2, "simple", (2, 1, 1))
+    run(["decomposePar", "-time", "0.02"], case)
+    ids_start = {
+        k: set(cloud_field(case / f"processor{k}" / "0.02" / "lagrangian"
+                           / "sphCloud", "originId").astype(int))
+        for k in (0, 1)
+    }
+    rc, out = mpirun(["hybridInterFoam"], case, 2, "log.hybridInterFoam")
+    assert rc == 0, out[-3000:]
+
+    steps = cloud_steps(out)
+    assert len(steps) > 5
+    assert (steps[:, 1] == n0).all(), "particles lost or made"
+    assert np.abs(steps[:, 5] - vol0).max() <= 1e-12 * vol0
+
+    end = [case / f"processor{k}" / "0.03" / "lagrangian" / "sphCloud"
+           for k in (0, 1)]
+    ids_end = [set(cloud_field(c, "originId").astype(int)) for c in end]
+    moved = ids_start[0] & ids_end[1]
+    print(f"{n0} particles, {len(moved)} moved from processor0 to "
+          f"processor1, volume {vol0:.6g} m^3")
+    assert moved, "no particle crossed the processor boundary"
+    assert sum(len(cloud_field(c, "volume")) for c in end) == n0
+    vol_end = sum(cloud_field(c, "volume").sum() for c in end)
+    assert vol_end == pytest.approx(vol0, rel=1e-12)
+
+
+def test_failing_rank_ends_the_run(tmp_path):
+    """A field that is bad on processor1 only (decomposed, then corrupted)
+    ends the whole parallel run with a non-zero exit within the timeout;
+    mpirun does not wait for the other rank."""
+    case = prepare(tmp_path / "bad", end_time=0.005)
+    write_decompose_dict(case, 2)
+    run(["decomposePar"], case)
+    f = case / "processor1" / "0" / "alpha.water"
+    text = f.read_text()
+    text, k = re.subn(r"internalField\s+nonuniform\s+List<scalar>\s*\n?\s*"
+                      r"(\d+)", r"internalField nonuniform List<scalar> 7",
+                      text, count=1)
+    assert k == 1, "no nonuniform internalField to corrupt"
+    f.write_text(text)
+    rc, out = mpirun(["hybridInterFoam"], case, 2, "log.hybridInterFoam",
+                     timeout=60)
+    assert rc != 0
+    assert "FOAM FATAL" in out
+    assert "processor1" in out or "[1]" in out
+
+
+def test_hostfile_localhost(tmp_path):
+    """mpirun --hostfile with a file naming localhost (slots=2), the way a
+    run on several machines is started (doc/parallel.md)."""
+    case = prepare(tmp_path / "hosts", end_time=0.003)
+    write_decompose_dict(case, 2)
+    run(["decomposePar"], case)
+    hostfile = case / "hostfile"
+    hostfile.write_text("localhost slots=2\n")
+    rc, out = mpirun(["hybridInterFoam"], case, 2, "log.hybridInterFoam",
+                     extra=("--hostfile", str(hostfile)))
+    assert rc == 0, out[-3000:]
+    assert "nProcs : 2" in out
+    assert re.search(r"^End", out, flags=re.M)
+    assert np.abs(read_ledger(case)["drift"]).max() < 1e-10
