@@ -1,7 +1,7 @@
 """The pipeJet tutorial (the report's first scene): liquid discharged at
 1.8 m/s from a round pipe into a 6 x 5 x 5 m container, with the SPH cloud.
 
-One short run, ``./Allrun -test`` (0.6 s of the 3 s), in a copy with the
+One short run, ``./Allrun -test`` (0.8 s of the 3 s), in a copy with the
 alpha solver converged tightly; the checks read its mesh, log, ledger and
 VTK files.  The round inlet is made of the wall faces whose centres lie
 within the pipe's radius, so its area is that of the mesh, not pi r^2; the
@@ -26,7 +26,7 @@ CENTRE = (3.0, 2.5)     # (y, z) of the pipe's axis on that wall [m]
 RADIUS = 0.5            # m
 CELLS = (30, 24, 24)
 SIZE = (6.0, 5.0, 5.0)
-END_TEST = 0.6          # s, the endTime of ./Allrun -test
+END_TEST = 0.8          # s, the endTime of ./Allrun -test
 
 
 @pytest.fixture(scope="module")
@@ -151,7 +151,7 @@ def test_inflow_at_the_inlet_rate(jet):
 def test_ledger_closes(jet):
     """The container starts empty, so the drift is an absolute volume
     [m^3] (the solver warns); with alpha converged to 1e-14 it stays below
-    1e-10 m^3, against 0.8 m^3 taken in."""
+    1e-10 m^3, against 1 m^3 taken in."""
     assert "The initial liquid volume is 0" in solver_log(jet)
     ledger = read_ledger(jet)
     assert np.all(np.isfinite(ledger["drift"]))
@@ -200,7 +200,7 @@ def test_vtk_output(jet):
         vtk.glob("pipeJet_*/internal.vtu"),
         key=lambda p: int(p.parent.name.rsplit("_", 1)[1]),
     )
-    assert len(steps) == 4                  # 0, 0.2, 0.4, 0.6
+    assert len(steps) == 5          # 0, 0.2, 0.4, 0.6, 0.8
     mesh = meshio.read(steps[-1])
     alpha = np.concatenate(
         [np.asarray(c).ravel() for c in mesh.cell_data["alpha.water"]]
@@ -219,3 +219,41 @@ def test_vtk_output(jet):
     assert len(points) == n > 0
     assert np.all(points >= -1e-6)
     assert np.all(points <= np.array(SIZE) + 1e-6)
+
+
+def test_parallel_short_run(tmp_path):
+    """./Allrun parallel -test: decomposed in two halves about the jet's
+    plane of symmetry, run with mpirun -np 2, reconstructed (fields and
+    particles) and converted; the ledger is global and closes as in serial,
+    and the inflow keeps the inlet's rate."""
+    case = copy_tutorial("pipeJet", tmp_path)
+    shutil.rmtree(case / "0")
+    FoamCase(case).control_dict["writePrecision"] = 17
+    sol = FoamCase(case).fv_solution
+    sol["solvers"]['"alpha.water.*"']["tolerance"] = 1e-14
+    sol["solvers"]['"alpha.water.*"']["maxIter"] = 5000
+    run(["./Allrun", "parallel", "-test"], case, log="log.Allrun",
+        timeout=900)
+
+    log = solver_log(case)
+    assert "nProcs : 2" in log
+    assert (case / "processor1").is_dir()
+    assert not (case / "processor0" / "postProcessing").exists()
+
+    ledger = read_ledger(case)
+    assert ledger["time"][-1] == pytest.approx(END_TEST)
+    assert np.abs(ledger["drift"]).max() < 1e-10
+    _, areas, _ = inlet_faces(case)
+    dts = np.array(
+        [float(x) for x in re.findall(r"^deltaT = (\S+)", log, re.M)]
+    )
+    np.testing.assert_allclose(
+        ledger["stepInflow"] / dts, -areas[:, 0].sum() * U_IN, rtol=1e-6
+    )
+
+    counts = cloud_counts(log)
+    assert counts[:, 1].sum() >= 20
+    final = FoamCase(case)[-1]
+    assert final.time == pytest.approx(END_TEST)
+    assert (final.path / "lagrangian" / "sphCloud" / "positions").is_file()
+    assert (case / "VTK" / "pipeJet.vtm.series").is_file()
