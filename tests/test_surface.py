@@ -296,7 +296,7 @@ def test_utility_writes_every_time(surface_case):
     (case / "system/hybridSurfaceDict").write_text(
         FOAM_HEADER.format("hybridSurfaceDict")
         + "field alpha.water;\nrefinement 2;\nisoValue 0.5;\n"
-        "cloud sphCloud;\n"
+        "cloud sphCloud;\nwriteLattice true;\n"
     )
     result = run(["hybridSurface"], cwd=case)
     assert "particles              : 0" in result.output  # time 1
@@ -323,6 +323,14 @@ def test_utility_writes_every_time(surface_case):
             radial = surface.points - CENTRE
             outward = np.einsum("ij,ij->i", normals, radial) > 0
             assert np.mean(outward) > 0.99
+
+        lattice = meshio.read(out / t / "hybridSurfaceLattice.vtu")
+        fraction = lattice.point_data["fraction"]
+        assert "hexahedron" in lattice.cells_dict
+        assert fraction.min() >= 0 and fraction.max() <= 1
+        assert fraction.min() < 0.5 < fraction.max()
+        if t == "1":
+            assert np.all(lattice.point_data["particleFraction"] == 0)
 
         points, polys = read_vtp(out / t / "hybridSurface.vtp")
         assert np.allclose(points, surface.points, atol=1e-6)

@@ -46,8 +46,10 @@ Usage
     cloud           sphCloud;
     kernelScale     1;
     matchVolume     true;
+    writeLattice    false;  // also <time>/hybridSurfaceLattice.vtu
     \endverbatim
-    See liquidSurface.H for the entries.
+    See liquidSurface.H for the entries; writeLattice writes the fine cubes
+    with their fractions (combined, grid, particles) as .vtu.
 
 SourceFiles
     hybridSurface.C
@@ -151,6 +153,8 @@ int main(int argc, char *argv[])
     }
 
     liquidSurface surface(mesh, settings);
+    const bool writeLattice =
+        settings.getOrDefault<bool>("writeLattice", false);
 
     const fileName outputDir =
         runTime.globalPath()/functionObject::outputPrefix/"hybridSurface";
@@ -239,6 +243,14 @@ int main(int argc, char *argv[])
 
         writeSeries(outputDir, "vtp");
         writeSeries(outputDir, "vtu");
+
+        if (writeLattice)
+        {
+            const fileName latticeFile =
+                outputDir/timeName/"hybridSurfaceLattice.vtu";
+            surface.lattice().writeVtu(latticeFile, surface.fraction());
+            Info<< "    wrote " << latticeFile << nl;
+        }
 
         Info<< "    wrote " << vtp << nl << endl;
     }

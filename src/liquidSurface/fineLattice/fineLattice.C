@@ -15,7 +15,10 @@ License
 #include "cellModel.H"
 #include "volPointInterpolation.H"
 #include "zeroGradientFvPatchFields.H"
+#include "calculatedFvPatchFields.H"
 #include "DynamicField.H"
+#include "foamVtkOutput.H"
+#include "OFstream.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -828,7 +831,24 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
 
     // Liquid volume of each refined cell: grid plus splatted particles
     scalarField liquid(cells_.size());
-    volScalarField alphaTotal("alphaTotal", alpha);
+    // (calculated patches: the case's boundary conditions, e.g. inletOutlet
+    // needing phi, are not evaluated; values are set below)
+    volScalarField alphaTotal
+    (
+        IOobject
+        (
+            "alphaTotal",
+            alpha.time().timeName(),
+            mesh_,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        ),
+        mesh_,
+        dimensionedScalar(dimless, Zero),
+        calculatedFvPatchScalarField::typeName
+    );
+    alphaTotal.primitiveFieldRef() = alpha.primitiveField();
     forAll(cells_, ci)
     {
         scalar particleV = 0;
@@ -859,7 +879,22 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
         const scalar pv = polyLiquid_.size() ? polyLiquid_[i] : 0;
         alphaTotal[celli] = min(alpha[celli] + pv/V[celli], 1);
     }
-    alphaTotal.correctBoundaryConditions();
+    // Boundary values: alpha's, plus the particle liquid of the next cell
+    forAll(alphaTotal.boundaryField(), patchi)
+    {
+        fvPatchScalarField& pt = alphaTotal.boundaryFieldRef()[patchi];
+        const fvPatchScalarField& pa = alpha.boundaryField()[patchi];
+        const labelUList& faceCells = pt.patch().faceCells();
+        forAll(pt, facei)
+        {
+            const label celli = faceCells[facei];
+            pt[facei] = min
+            (
+                pa[facei] + alphaTotal[celli] - alpha[celli],
+                1
+            );
+        }
+    }
 
     // The particles predominate: their own fraction is kept and the grid
     // interpolant of all the liquid (grid plus particles, so the two meet
@@ -1027,6 +1062,105 @@ Foam::scalar Foam::fineLattice::particleVolume() const
         s += particleFraction_[n]*volumes_[n];
     }
     return s;
+}
+
+
+void Foam::fineLattice::writeVtu
+(
+    const fileName& file,
+    const scalarField& fraction
+) const
+{
+    const label nPoints = points_.size();
+    const label nCubes = cells_.size()*r_*r_*r_;
+
+    OFstream os(file);
+    autoPtr<vtk::formatter> fmtPtr =
+        vtk::newFormatter(os.stdStream(), vtk::formatType::INLINE_BASE64);
+    vtk::formatter& fmt = fmtPtr();
+
+    fmt.xmlHeader()
+        .beginVTKFile<vtk::fileTag::UNSTRUCTURED_GRID>();
+    fmt.tag
+    (
+        vtk::fileTag::PIECE,
+        vtk::fileAttr::NUMBER_OF_POINTS, nPoints,
+        vtk::fileAttr::NUMBER_OF_CELLS, nCubes
+    );
+
+    fmt.tag(vtk::fileTag::POINTS)
+        .beginDataArray<float, 3>(vtk::dataArrayAttr::POINTS);
+    fmt.writeSize(vtk::sizeofData<float, 3>(nPoints));
+    vtk::writeList(fmt, points_);
+    fmt.flush();
+    fmt.endDataArray();
+    fmt.endTag(vtk::fileTag::POINTS);
+
+    // Fine cubes as hexahedra (VTK and OpenFOAM share the corner order)
+    labelList connectivity(8*nCubes);
+    labelList offsets(nCubes);
+    List<uint8_t> types(nCubes, uint8_t(vtk::cellType::VTK_HEXAHEDRON));
+    label cube = 0;
+    forAll(cells_, ci)
+    {
+        for (label k = 0; k < r_; ++k)
+        {
+            for (label j = 0; j < r_; ++j)
+            {
+                for (label i = 0; i < r_; ++i)
+                {
+                    for (label m = 0; m < 8; ++m)
+                    {
+                        connectivity[8*cube + m] =
+                            node(ci, i + hexA[m], j + hexB[m], k + hexC[m]);
+                    }
+                    offsets[cube] = 8*(cube + 1);
+                    ++cube;
+                }
+            }
+        }
+    }
+
+    fmt.tag(vtk::fileTag::CELLS);
+    fmt.beginDataArray<label>(vtk::dataArrayAttr::CONNECTIVITY);
+    fmt.writeSize(vtk::sizeofData<label>(connectivity.size()));
+    vtk::writeList(fmt, connectivity);
+    fmt.flush();
+    fmt.endDataArray();
+    fmt.beginDataArray<label>(vtk::dataArrayAttr::OFFSETS);
+    fmt.writeSize(vtk::sizeofData<label>(nCubes));
+    vtk::writeList(fmt, offsets);
+    fmt.flush();
+    fmt.endDataArray();
+    fmt.beginDataArray<uint8_t>(vtk::dataArrayAttr::TYPES);
+    fmt.writeSize(vtk::sizeofData<uint8_t>(nCubes));
+    vtk::writeList(fmt, types);
+    fmt.flush();
+    fmt.endDataArray();
+    fmt.endTag(vtk::fileTag::CELLS);
+
+    fmt.tag(vtk::fileTag::POINT_DATA);
+    const scalarField zero(nPoints, Zero);
+    const scalarField* fields[3] =
+    {
+        &fraction,
+        gridFraction_.size() ? &gridFraction_ : &zero,
+        particleFraction_.size() ? &particleFraction_ : &zero
+    };
+    const char* names[3] = {"fraction", "gridFraction", "particleFraction"};
+    for (label fieldi = 0; fieldi < 3; ++fieldi)
+    {
+        fmt.beginDataArray<float>(names[fieldi]);
+        fmt.writeSize(vtk::sizeofData<float>(nPoints));
+        vtk::writeList(fmt, *fields[fieldi]);
+        fmt.flush();
+        fmt.endDataArray();
+    }
+    fmt.endTag(vtk::fileTag::POINT_DATA);
+
+    fmt.endTag(vtk::fileTag::PIECE);
+    fmt.endTag(vtk::fileTag::UNSTRUCTURED_GRID);
+    fmt.endVTKFile();
 }
 
 

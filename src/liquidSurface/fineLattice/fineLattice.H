@@ -347,8 +347,15 @@ public:
                 return cellNodes_[i][a + (r_ + 1)*(b + (r_ + 1)*c)];
             }
 
-            //- Sum of the particle fractions times node volumes
+            //- Sum of the particle fractions times node volumes (and the
+            //  particle volume kept by non-hex cells)
             scalar particleVolume() const;
+
+            //- Write the fine cubes of the refined cells as VTK XML
+            //  UnstructuredGrid (.vtu) with the node fractions (combined,
+            //  grid, particles); a sparse lattice has no .vti form
+            void writeVtu(const fileName& file, const scalarField& fraction)
+                const;
 };
 
 

@@ -29,7 +29,8 @@ Foam::liquidSurface::liquidSurface
     kernelScale_(dict.getOrDefault<scalar>("kernelScale", 1)),
     matchVolume_(dict.getOrDefault<bool>("matchVolume", true)),
     lattice_(),
-    surface_()
+    surface_(),
+    fraction_()
 {
     if (refinement_ < 1)
     {
@@ -88,15 +89,8 @@ void Foam::liquidSurface::update
     lattice_->interpolate(alpha);
     lattice_->splat(particlePositions, cells, particleVolumes, kernelScale_);
 
-    surface_.reset
-    (
-        new latticeIsoSurface
-        (
-            *lattice_,
-            lattice_->fraction(alpha, matchVolume_),
-            isoValue_
-        )
-    );
+    fraction_ = lattice_->fraction(alpha, matchVolume_);
+    surface_.reset(new latticeIsoSurface(*lattice_, fraction_, isoValue_));
 }
 
 

@@ -93,6 +93,9 @@ class liquidSurface
         //- The surface of the last update
         autoPtr<latticeIsoSurface> surface_;
 
+        //- The fine fraction of the last update
+        scalarField fraction_;
+
 
 public:
 
@@ -142,6 +145,12 @@ public:
         const latticeIsoSurface& surface() const
         {
             return *surface_;
+        }
+
+        //- The fine fraction (the surface's field) on the lattice nodes
+        const scalarField& fraction() const
+        {
+            return fraction_;
         }
 
         //- Print what the last update did
