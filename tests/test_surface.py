@@ -285,6 +285,14 @@ def surface_case(tmp_path):
     shutil.copytree(case / "0", case / "0.5")
     shutil.copytree(case / "0", case / "1")
     shutil.rmtree(case / "1/lagrangian")
+    # a boundary condition that needs phi to be evaluated, as solver output
+    # has (inletOutlet on an open top): the surface must not evaluate it
+    alpha = case / "0.5/alpha.water"
+    alpha.write_text(alpha.read_text().replace(
+        "type            zeroGradient;",
+        "type inletOutlet; inletValue uniform 0; value uniform 0;",
+    ))
+    assert "inletOutlet" in alpha.read_text()
     return case
 
 

@@ -37,8 +37,8 @@ Usage
         refinement   | fine sub-cells per cell edge (>= 1)  | no  | 2
         isoValue     | surface level, 0 < isoValue < 1      | no  | 0.5
         cloud        | particle cloud name                  | no  | sphCloud
-        kernelScale  | tent half-width / V^(1/3) (> 0)      | no  | 1
-        matchVolume  | 0.5 level encloses the liquid         | no  | true
+        kernelScale  | kernel spacing / V^(1/3) (> 0)       | no  | 1
+        matchVolume  | 0.5 level encloses the liquid        | no  | true
     \endtable
 
 SourceFiles
