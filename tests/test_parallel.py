@@ -212,22 +212,10 @@ def test_one_processor_is_the_serial_run(tmp_path):
     assert "attempt to run parallel on 1 processor" in out
 
 
-# On 4 processors some ranks have no particles while others absorb: the
-# alphaThreshold model then returns early on those ranks and skips the
-# collective alpha.correctBoundaryConditions() the others make, and Open MPI
-# aborts (MPI_ERR_TRUNCATE).  With that early return removed the run
-# passes (measured below); until then this is an expected failure, strict
-# so that the fix shows.
-ABSORPTION_EARLY_RETURN = pytest.mark.xfail(
-    strict=True,
-    reason="alphaThreshold::absorb returns before the collective "
-    "correctBoundaryConditions on ranks without particles",
-)
-
-
-@pytest.mark.parametrize(
-    "n", [2, pytest.param(4, marks=ABSORPTION_EARLY_RETURN)]
-)
+# On 4 processors some ranks have no particles while others absorb: every
+# rank must still make the collective calls of the step (a rank that
+# skipped alpha.correctBoundaryConditions() made Open MPI abort once).
+@pytest.mark.parametrize("n", [2, 4])
 def test_decomposed_splash(serial, decomposed, n):
     """The splash on n processors against the serial run.
 

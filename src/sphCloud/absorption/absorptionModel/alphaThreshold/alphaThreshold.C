@@ -149,7 +149,9 @@ Foam::label Foam::absorptionModels::alphaThreshold::absorb
     nPartial_ = 0;
     carriedVolume_ = 0;
 
-    if (!cloud.active() || cloud.size() == 0)
+    // Not on an empty local cloud alone: applyVolume corrects the
+    // boundary conditions of alpha, which all processors do together
+    if (!cloud.active())
     {
         return 0;
     }
