@@ -115,6 +115,7 @@ void Foam::fineLattice::cellsInBox
     const pointField& pts = mesh_.points();
 
     DynamicList<label> front(1, seed);
+    DynamicList<label> touched(1, seed);
     visited.set(seed);
 
     while (front.size())
@@ -134,9 +135,13 @@ void Foam::fineLattice::cellsInBox
             {
                 visited.set(nbr);
                 front.append(nbr);
+                touched.append(nbr);
             }
         }
     }
+
+    // Leave the marks clean for the next walk (cost of this walk only)
+    visited.unset(touched);
 }
 
 
@@ -172,7 +177,7 @@ void Foam::fineLattice::buildNodes()
 
     HashTable<label, nodeKey, nodeKey::Hash<>> shared
     (
-        2*cells_.size()*6*n1*n1
+        3*cells_.size()*n1*n1 + 64
     );
 
     points_.clear();
@@ -628,7 +633,6 @@ Foam::fineLattice::fineLattice
         {
             particleCells.set(c);
         }
-        visited.reset();
     }
 
     // Particle cells and one layer of point neighbours around them, so the
@@ -730,7 +734,6 @@ void Foam::fineLattice::splat
         found.clear();
         cellsInBox(celli, boundBox(x - vector::uniform(H), x + H*vector::one),
             found, visited);
-        visited.reset();
 
         nodes.clear();
         weights.clear();

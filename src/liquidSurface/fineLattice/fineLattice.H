@@ -197,7 +197,8 @@ private:
             const label k
         ) const;
 
-        //- Cells whose bounding box overlaps a box, walking from a seed
+        //- Cells whose bounding box overlaps a box, walking from a seed;
+        //  visited is used as scratch and left clear
         void cellsInBox
         (
             const label seed,
