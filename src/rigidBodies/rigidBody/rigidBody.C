@@ -322,8 +322,12 @@ Foam::rigidBody::rigidBody
 
     Info<< "    rigid body: " << shape_->type() << ", mode " << modeName
         << ", density " << density_ << nl
-        << "    volume " << volume_ << " (exact shape "
-        << shape_->volume() << "), mass " << mass_ << nl
+        << "    volume " << volume_;
+    if (emptyDir_ < 0)
+    {
+        Info<< " (exact shape " << shape_->volume() << ")";
+    }
+    Info<< ", mass " << mass_ << nl
         << "    moment of inertia " << inertia_ << nl
         << "    centre " << current_.centre << ", velocity " << current_.v
         << ", angular velocity " << current_.omega << endl;

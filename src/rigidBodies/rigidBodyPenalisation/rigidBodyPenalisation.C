@@ -13,7 +13,7 @@ License
 #include "rigidBodyPenalisation.H"
 #include "fvMatrices.H"
 #include "fvmSup.H"
-#include "uniformDimensionedFields.H"
+#include "gravityMeshObject.H"
 #include "zeroGradientFvPatchFields.H"
 #include "quaternion.H"
 #include "addToRunTimeSelectionTable.H"
@@ -34,11 +34,9 @@ namespace fv
 
 Foam::vector Foam::fv::rigidBodyPenalisation::gravity() const
 {
-    if (mesh_.foundObject<uniformDimensionedVectorField>("g"))
-    {
-        return mesh_.lookupObject<uniformDimensionedVectorField>("g").value();
-    }
-    return Zero;
+    // interFoam's g (readGravitationalAcceleration.H): the mesh object of
+    // the time registry, read from constant/g
+    return meshObjects::gravity::New(mesh_.time()).value();
 }
 
 
@@ -413,6 +411,7 @@ void Foam::fv::rigidBodyPenalisation::correct(volVectorField& U)
     vector Fpen(Zero);
     vector Tpen(Zero);
     scalar Min = 0;
+    scalar Vin = 0;
     vector Sin(Zero);
     vector Pin(Zero);
     vector Lin(Zero);
@@ -429,6 +428,7 @@ void Foam::fv::rigidBodyPenalisation::correct(volVectorField& U)
             Fpen += f;
             Tpen += (r ^ f);
             Min += m;
+            Vin += chi[celli]*V[celli];
             Sin += m*r;
             Pin += m*U[celli];
             Lin += (r ^ (m*U[celli]));
@@ -437,9 +437,22 @@ void Foam::fv::rigidBodyPenalisation::correct(volVectorField& U)
     reduce(Fpen, sumOp<vector>());
     reduce(Tpen, sumOp<vector>());
     reduce(Min, sumOp<scalar>());
+    reduce(Vin, sumOp<scalar>());
     reduce(Sin, sumOp<vector>());
     reduce(Pin, sumOp<vector>());
     reduce(Lin, sumOp<vector>());
+
+    if (Vin < 0.9*body_->volume())
+    {
+        // There is no contact model: a body that runs into a wall leaves
+        // the mesh, loses the fluid that carries it and would blow up
+        FatalErrorInFunction
+            << "Rigid body " << name_ << " at " << k.centre << " covers only "
+            << Vin/body_->volume() << " of its volume on the mesh at time "
+            << mesh_.time().timeName() << ": it has run into a boundary,"
+            << " and there is no body-wall contact model" << nl
+            << exit(FatalError);
+    }
 
     force_ = Fpen - Min*g + (Pin - Pin0_)/deltaT;
     torque_ = Tpen - (Sin ^ g) + (Lin - Lin0_)/deltaT + (k.v ^ Pin);

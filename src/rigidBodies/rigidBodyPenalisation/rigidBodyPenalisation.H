@@ -178,7 +178,7 @@ class rigidBodyPenalisation
 
     // Private Member Functions
 
-        //- Gravity from the registry (zero if there is none)
+        //- Gravity (constant/g)
         vector gravity() const;
 
         //- Momentum and angular momentum of the fluid inside the body

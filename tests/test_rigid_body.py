@@ -1,0 +1,214 @@
+"""A rigid body in a 2D tank (tests/cases/rigidBody2D: a body of shape
+sphere in a mesh one cell deep is a circular cylinder along z, radius 12.5
+mm = five cells), moved by the fvOption rigidBodyPenalisation of
+src/rigidBodies: neutral buoyancy stays put, a heavy body sinks, a light
+one rises and bobs at the surface, prescribed motion is exact, a body
+falling in from the air keeps little liquid inside it, bad input names the
+entry, and a restart continues the body's state."""
+
+import re
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+from foamlib import FoamCase, FoamFile
+
+from conftest import run
+
+CASE = Path(__file__).resolve().parent / "cases" / "rigidBody2D"
+RADIUS = 0.0125
+COLUMNS = ("time x y z vx vy vz qw qx qy qz omegax omegay omegaz "
+           "Fx Fy Fz Tx Ty Tz").split()
+
+
+def make_case(tmp_path, name="case", end=0.5, write=0.1, **body):
+    """A meshed copy of rigidBody2D with the body entries changed."""
+    case = tmp_path / name
+    shutil.copytree(CASE, case)
+    shutil.copytree(case / "0.orig", case / "0")
+    props = FoamFile(case / "constant" / "rigidBodyProperties")
+    for key, value in body.items():
+        props[key] = value
+    control = FoamCase(case).control_dict
+    control["endTime"] = end
+    control["writeInterval"] = write
+    run(["blockMesh"], case)
+    run(["setFields"], case)
+    return case
+
+
+def body_log(case, start="0"):
+    """rigidBody.dat as a dict of numpy columns."""
+    dat = Path(case) / "postProcessing" / "rigidBody" / start / \
+        "rigidBody.dat"
+    data = np.loadtxt(dat, comments="#", ndmin=2)
+    return {name: data[:, i] for i, name in enumerate(COLUMNS)}
+
+
+def test_neutral_buoyancy_stays_put(tmp_path):
+    case = make_case(tmp_path, density=1000)
+    out = run(["hybridInterFoam"], case).output
+    assert "rigid body: sphere, mode twoWay, density 1000" in out
+    b = body_log(case)
+    assert b["time"][-1] == pytest.approx(0.5)
+    assert len(b["time"]) > 100
+    drift = np.hypot(b["x"] - 0.05, b["y"] - 0.06).max()
+    print(f"neutral: max drift {drift:.3e} m = {drift/RADIUS:.2e} radius")
+    assert drift < 1e-3 * RADIUS
+    # The fluid force is the buoyancy: the weight of the displaced water
+    mass = float(re.search(r"mass (\S+)", out).group(1))
+    assert np.allclose(b["Fy"], 9.81 * mass, rtol=1e-3)
+
+    # State and chi at the write times
+    state = FoamFile(case / "0.5" / "uniform" / "rigidBodyState")
+    assert state["time"] == pytest.approx(0.5)
+    assert np.allclose(state["centre"], [b["x"][-1], b["y"][-1], 0.00125])
+    chi = np.asarray(FoamCase(case)[-1]["chi"].internal_field)
+    assert chi.max() == pytest.approx(1) and chi.min() == 0
+    cellV = 0.0025**3
+    assert chi.sum() * cellV == pytest.approx(state["volume"], rel=1e-9)
+    # Discrete against exact cylinder volume (pi r^2 depth)
+    exact = np.pi * RADIUS**2 * 0.0025
+    print(f"volume: discrete/exact = {state['volume']/exact:.4f}")
+    assert abs(state["volume"] / exact - 1) < 0.03
+
+
+def test_heavy_sinks(tmp_path):
+    case = make_case(tmp_path, end=0.15, write=0.05, density=2000)
+    run(["hybridInterFoam"], case)
+    b = body_log(case)
+    vy = b["vy"]
+    print(f"heavy: y {b['y'][0]:.4f} -> {b['y'][-1]:.4f}, "
+          f"vy end {vy[-1]:.3f} m/s, |x - 0.05| max "
+          f"{np.abs(b['x'] - 0.05).max():.2e}")
+    assert b["y"][-1] < 0.06 - 2 * RADIUS
+    assert np.all(np.diff(b["y"]) <= 1e-12)
+    # Still accelerating: below the free-fall speed with reduced gravity
+    g_red = 9.81 * (2000 - 1000) / 2000
+    assert -g_red * 0.15 < vy[-1] < -0.1
+    assert np.abs(b["x"] - 0.05).max() < 1e-3 * RADIUS
+
+
+def test_light_rises_and_bobs(tmp_path):
+    case = make_case(tmp_path, end=1.0, write=0.5, density=500)
+    run(["hybridInterFoam"], case)
+    b = body_log(case)
+    t, y, vy = b["time"], b["y"], b["vy"]
+    assert np.all(np.isfinite(y))
+    up = np.argmax(y)
+    print(f"light: top y {y[up]:.4f} at t {t[up]:.3f}, max vy "
+          f"{vy.max():.3f}, after 0.4 s y in [{y[t > 0.4].min():.4f}, "
+          f"{y[t > 0.4].max():.4f}], max |omega| "
+          f"{np.abs(b['omegaz']).max():.2f} rad/s")
+    # It rises to the surface (water at 0.12 m) ...
+    assert y[up] > 0.11
+    assert 0.1 < vy.max() < 1.0
+    # ... and bobs there: up and down, never far from the surface
+    late = t > 0.4
+    assert np.any(vy[late] > 0.01) and np.any(vy[late] < -0.01)
+    assert 0.095 < y[late].min() and y[late].max() < 0.135
+    assert np.abs(b["x"] - 0.05).max() < 0.2 * RADIUS
+
+
+def test_prescribed_motion_is_exact(tmp_path):
+    v = np.array([0.04, 0.02, 0])
+    omega = 3.0
+    case = make_case(
+        tmp_path, end=0.2, write=0.1, mode="prescribed",
+        shape={"type": "box", "length": [0.02, 0.01, 0.01]},
+        velocity=list(v), angularVelocity=[0, 0, omega],
+    )
+    run(["hybridInterFoam"], case)
+    b = body_log(case)
+    t = b["time"]
+    assert np.allclose(b["x"], 0.05 + v[0] * t, rtol=0, atol=1e-13)
+    assert np.allclose(b["y"], 0.06 + v[1] * t, rtol=0, atol=1e-13)
+    angle = 2 * np.arctan2(b["qz"], b["qw"])
+    assert np.allclose(angle, omega * t, rtol=0, atol=1e-10)
+    assert np.allclose(b["vx"], v[0]) and np.allclose(b["omegaz"], omega)
+
+    # The box turns with the body: chi at 0.2 s is the rotated box
+    chi = np.asarray(FoamCase(case)[-1]["chi"].internal_field)
+    x = (np.arange(40) + 0.5) * 0.0025
+    y = (np.arange(64) + 0.5) * 0.0025
+    X, Y = np.meshgrid(x, y)
+    c = np.array([0.05, 0.06]) + v[:2] * 0.2
+    a = omega * 0.2
+    lx = np.cos(a) * (X - c[0]) + np.sin(a) * (Y - c[1])
+    ly = -np.sin(a) * (X - c[0]) + np.cos(a) * (Y - c[1])
+    inside = (np.abs(lx) < 0.01 - 0.0025) & (np.abs(ly) < 0.005 - 0.0025)
+    outside = (np.abs(lx) > 0.01 + 0.0025) | (np.abs(ly) > 0.005 + 0.0025)
+    chi = chi.reshape(64, 40)
+    assert np.all(chi[inside] == 1) and np.all(chi[outside] == 0)
+
+
+def test_alpha_inside_falling_body_stays_small(tmp_path):
+    """A heavy body dropped from the air into the pool carries its air
+    with it: the penalised fluid moves with the body, so the liquid does
+    not get in."""
+    case = make_case(tmp_path, end=0.2, write=0.05, density=2000,
+                     centre=[0.05, 0.14, 0.00125])
+    run(["hybridInterFoam"], case)
+    b = body_log(case)
+    assert b["y"][-1] < 0.12 - RADIUS  # fully under water at the end
+    fractions = []
+    for t in FoamCase(case):
+        if t.time == 0:
+            continue
+        chi = np.asarray(t["chi"].internal_field)
+        alpha = np.asarray(t["alpha.water"].internal_field)
+        core = chi > 0.5
+        fractions.append(float((alpha[core] * chi[core]).sum()
+                               / chi[core].sum()))
+    print("alpha inside the body (chi > 0.5) at the write times:",
+          ", ".join(f"{f:.3f}" for f in fractions))
+    assert max(fractions) < 0.1
+
+
+@pytest.mark.parametrize(
+    "entries, word",
+    [
+        ({"shape": {"type": "sphere", "radius": -0.01}}, "radius"),
+        ({"shape": {"type": "box", "length": [0.01, 0, 0.01]}}, "length"),
+        ({"shape": {"type": "cone", "radius": 0.01}}, "cone"),
+        ({"density": -5}, "density"),
+        ({"mode": "floating"}, "mode"),
+    ],
+)
+def test_bad_input_names_the_entry(tmp_path, entries, word):
+    case = make_case(tmp_path, **entries)
+    res = run(["hybridInterFoam"], case, check=False)
+    assert res.returncode != 0
+    assert "FOAM FATAL IO ERROR" in res.output
+    assert "rigidBodyProperties" in res.output
+    assert word in res.output
+
+
+def test_restart_continues_the_body(tmp_path):
+    full = make_case(tmp_path, "full", end=0.1, write=0.05, density=2000)
+    run(["hybridInterFoam"], full)
+    half = tmp_path / "restart"
+    shutil.copytree(full, half, ignore=shutil.ignore_patterns(
+        "0.1", "postProcessing", "log.*"))
+    FoamCase(half).control_dict["startFrom"] = "latestTime"
+    out = run(["hybridInterFoam"], half).output
+    assert re.search(r'rigid body state read from "?0\.05/uniform', out)
+
+    a = body_log(full)
+    b = body_log(half, "0.05")
+    ia = np.searchsorted(a["time"], b["time"][0] - 1e-12)
+    assert a["time"][ia] == pytest.approx(b["time"][0], abs=1e-12)
+    # The body continues from the written state: the first step after the
+    # restart matches the uninterrupted run to the fluid's restart
+    # round-off (OpenFOAM does not restart bit for bit, README)
+    first = abs(b["y"][0] - a["y"][ia])
+    end = abs(b["y"][-1] - a["y"][-1])
+    print(f"restart: first step |dy| {first:.2e} m, end |dy| {end:.2e} m,"
+          f" |dvy| end {abs(b['vy'][-1] - a['vy'][-1]):.2e} m/s")
+    assert first < 1e-10
+    assert end < 1e-4 * RADIUS
+    sa = FoamFile(full / "0.1" / "uniform" / "rigidBodyState")
+    sb = FoamFile(half / "0.1" / "uniform" / "rigidBodyState")
+    assert sa["mass"] == sb["mass"]
+    assert np.allclose(sa["velocity"], sb["velocity"], rtol=1e-4, atol=1e-5)
