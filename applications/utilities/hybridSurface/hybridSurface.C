@@ -31,7 +31,8 @@ Description
     and the series files hybridSurface.vtp.series, hybridSurface.vtu.series
     beside them, listing every time written so far.  Particles come from
     <time>/lagrangian/<cloud>/ (positions, and volume in m^3); a time
-    without them gives the grid-only surface.
+    without them gives the grid-only surface.  Serial only: reconstruct a
+    decomposed case first.
 
 Usage
     \verbatim
@@ -113,6 +114,15 @@ int main(int argc, char *argv[])
     );
 
     #include "setRootCase.H"
+
+    if (Pstream::parRun())
+    {
+        FatalErrorInFunction
+            << "hybridSurface runs on the whole case: reconstruct a"
+            << " decomposed case (reconstructPar) and run it serially"
+            << exit(FatalError);
+    }
+
     #include "createTime.H"
 
     const instantList timeDirs = timeSelector::select(runTime.times(), args);

@@ -14,7 +14,6 @@ License
 #include "fineLattice.H"
 #include "cellModel.H"
 #include "volPointInterpolation.H"
-#include "zeroGradientFvPatchFields.H"
 #include "calculatedFvPatchFields.H"
 #include "DynamicField.H"
 #include "foamVtkOutput.H"
