@@ -386,7 +386,7 @@ def plot(results, summary, exp):
                         ms=size, mfc="none" if marker == "s" else colour,
                         label=f"{solver}, "
                         + ("+0.175" if key == "shift" else "no shift"))
-                if key == "shift":
+                if key == "shift" and solver == solvers[0]:
                     for r, c, e in zip(rows, cpu, err):
                         ax.annotate(f"{r['cells_per_a']}", (c, e),
                                     textcoords="offset points",
