@@ -194,10 +194,16 @@ def test_sphere_converges(cubes, mode):
 
 def test_flat_surface_refines_interface_layer(cubes):
     """No particles, a flat surface: exactly the interface cells (mixed or
-    a point neighbour differs: three layers) are refined, and the surface
-    lies flat at its height."""
+    a point neighbour differs: three layers) are refined, the surface lies
+    flat at its height, and closed on the walls it bounds the liquid."""
     m = measure(cubes[16], "-mode", "flat", "-refinement", 4)
     assert m["returncode"] == 0, m["output"][-2000:]
+    closed = re.search(
+        rf"closedBadEdges ({NUMBER}) closedVolumeError ({NUMBER})",
+        m["output"],
+    )
+    assert closed and float(closed.group(1)) == 0
+    assert abs(float(closed.group(2))) < 3e-3
     print(f"refined {m['refinedCells']:.0f} of 4096 cells, layer "
           f"{m['layerCells']:.0f}, height error {m['flatHeightError']:.4f} "
           "cells")

@@ -47,6 +47,7 @@ Usage
     cloud           sphCloud;
     kernelScale     1;
     matchVolume     true;
+    closeBoundary   true;   // capped where the liquid meets walls
     writeLattice    false;  // also <time>/hybridSurfaceLattice.vtu
     \endverbatim
     See liquidSurface.H for the entries; writeLattice writes the fine cubes

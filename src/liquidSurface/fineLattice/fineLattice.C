@@ -174,10 +174,9 @@ void Foam::fineLattice::buildNodes()
     nonHexActive_.transfer(nonHex);
     cellNodes_.setSize(cells_.size());
 
-    HashTable<label, nodeKey, nodeKey::Hash<>> shared
-    (
-        3*cells_.size()*n1*n1 + 64
-    );
+    HashTable<label, nodeKey, nodeKey::Hash<>>& shared = shared_;
+    shared.clear();
+    shared.resize(3*cells_.size()*n1*n1 + 64);
 
     points_.clear();
     volumes_.clear();
@@ -259,6 +258,7 @@ void Foam::fineLattice::buildNodes()
     // like the fine faces of the hex neighbours and share their nodes, so
     // the surface has no crack where the two meet
     polyTets_.clear();
+    polyTetFaces_.clear();
     extraNodes_.clear();
     extraKeys_.clear();
     centreNodes_.clear();
@@ -309,12 +309,14 @@ void Foam::fineLattice::buildNodes()
     };
 
     FixedList<label, 4> tet;
+    label tetFace = -1;
     auto addTri = [&](const label a, const label b, const label c)
     {
         tet[1] = a;
         tet[2] = b;
         tet[3] = c;
         polyTets_.append(tet);
+        polyTetFaces_.append(tetFace);
     };
 
     for (const label celli : nonHexActive_)
@@ -326,6 +328,7 @@ void Foam::fineLattice::buildNodes()
         for (const label facei : meshCells[celli])
         {
             const face& f = faces[facei];
+            tetFace = facei;
 
             if (f.size() == 4)
             {
@@ -566,6 +569,7 @@ Foam::fineLattice::fineLattice
     cells_(),
     corners_(),
     cellNodes_(),
+    shared_(),
     points_(),
     volumes_(),
     gridFraction_(),

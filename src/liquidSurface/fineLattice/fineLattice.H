@@ -160,6 +160,12 @@ private:
         //- Centre nodes of their polygonal faces (node, face)
         DynamicList<labelPair> faceCentreNodes_;
 
+        //- Mesh face of each of those tetrahedra
+        DynamicList<label> polyTetFaces_;
+
+        //- Shared nodes by key
+        HashTable<label, nodeKey, nodeKey::Hash<>> shared_;
+
         //- Node positions
         DynamicField<point> points_;
 
@@ -294,6 +300,31 @@ public:
             const UList<FixedList<label, 4>>& polyTets() const
             {
                 return polyTets_;
+            }
+
+            //- Mesh face of each of those tetrahedra
+            const labelUList& polyTetFaces() const
+            {
+                return polyTetFaces_;
+            }
+
+            //- The mesh
+            const fvMesh& mesh() const
+            {
+                return mesh_;
+            }
+
+            //- Corner point labels (hex order) of refined cell i
+            const FixedList<label, 8>& corners(const label i) const
+            {
+                return corners_[i];
+            }
+
+            //- Node of a key (sorted (point, weight) pairs, weights summing
+            //  to r^3), -1 if the lattice has none
+            label findNode(const nodeKey& key) const
+            {
+                return shared_.lookup(key, -1);
             }
 
             const labelList& cells() const

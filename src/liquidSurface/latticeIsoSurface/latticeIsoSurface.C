@@ -13,10 +13,12 @@ License
 
 #include "latticeIsoSurface.H"
 #include "EdgeMap.H"
+#include "Map.H"
 #include "DynamicField.H"
 #include "foamVtkSurfaceWriter.H"
 #include "foamVtkOutput.H"
 #include "OFstream.H"
+#include "emptyPolyPatch.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -47,6 +49,7 @@ namespace Foam
     {
         const scalar iso_;
         EdgeMap<label> cuts_;
+        Map<label> vertexPoints_;
         DynamicField<point> points_;
         DynamicList<face> faces_;
 
@@ -65,6 +68,20 @@ namespace Foam
             return pointi;
         }
 
+        //- Surface point at a lattice (or cap-only) vertex, shared
+        label vertexPoint(const tetVertex& v)
+        {
+            const auto iter = vertexPoints_.cfind(v.id);
+            if (iter.found())
+            {
+                return *iter;
+            }
+            const label pointi = points_.size();
+            points_.append(v.x);
+            vertexPoints_.insert(v.id, pointi);
+            return pointi;
+        }
+
         void addTri(label a, label b, label c, const vector& outward)
         {
             const vector n =
@@ -78,10 +95,16 @@ namespace Foam
 
     public:
 
+        scalar iso() const
+        {
+            return iso_;
+        }
+
         explicit tetCutter(const scalar iso)
         :
             iso_(iso),
             cuts_(),
+            vertexPoints_(),
             points_(),
             faces_()
         {}
@@ -144,6 +167,36 @@ namespace Foam
             }
         }
 
+        //- Cap on a boundary triangle: its part above the iso-value, with
+        //  the crossing points of the surface, oriented along outward
+        void cap(const tetVertex* v[3], const vector& outward)
+        {
+            label poly[4];
+            label n = 0;
+            for (label i = 0; i < 3; ++i)
+            {
+                const tetVertex& a = *v[i];
+                const tetVertex& b = *v[(i + 1) % 3];
+                const bool aIn = a.v > iso_;
+                if (aIn)
+                {
+                    poly[n++] = vertexPoint(a);
+                }
+                if (aIn != (b.v > iso_))
+                {
+                    poly[n++] = aIn ? cut(a, b) : cut(b, a);
+                }
+            }
+            if (n >= 3)
+            {
+                addTri(poly[0], poly[1], poly[2], outward);
+            }
+            if (n == 4)
+            {
+                addTri(poly[0], poly[2], poly[3], outward);
+            }
+        }
+
         void transfer(pointField& pts, faceList& fcs)
         {
             pts.transfer(points_);
@@ -159,7 +212,8 @@ Foam::latticeIsoSurface::latticeIsoSurface
 (
     const fineLattice& lattice,
     const scalarField& f,
-    const scalar iso
+    const scalar iso,
+    const scalarField* cellFraction
 )
 :
     points_(),
@@ -269,6 +323,11 @@ Foam::latticeIsoSurface::latticeIsoSurface
         cutter.march(tet);
     }
 
+    if (cellFraction)
+    {
+        closeBoundary(lattice, f, *cellFraction, cutter);
+    }
+
     cutter.transfer(points_, faces_);
 
     faceNormals_.setSize(faces_.size());
@@ -285,6 +344,229 @@ Foam::latticeIsoSurface::latticeIsoSurface
         }
     }
     pointNormals_ /= max(mag(pointNormals_), VSMALL);
+}
+
+
+void Foam::latticeIsoSurface::closeBoundary
+(
+    const fineLattice& lattice,
+    const scalarField& f,
+    const scalarField& cellFraction,
+    tetCutter& cutter
+) const
+{
+    const fvMesh& mesh = lattice.mesh();
+    const polyBoundaryMesh& patches = mesh.boundaryMesh();
+    const faceList& faces = mesh.faces();
+    const pointField& meshPoints = mesh.points();
+    const vectorField& areas = mesh.faceAreas();
+    const labelList& owner = mesh.faceOwner();
+    const label r = lattice.refinement();
+    const label r2 = r*r;
+    const scalar r3 = scalar(r2*r);
+    const scalar iso = cutter.iso();
+    const pointField& nodePoints = lattice.points();
+
+    labelList refinedIndex(mesh.nCells(), -1);
+    forAll(lattice.cells(), ci)
+    {
+        refinedIndex[lattice.cells()[ci]] = ci;
+    }
+    bitSet nonHex(mesh.nCells());
+    nonHex.set(lattice.nonHexActiveCells());
+
+    // The hex sides: fixed axis, its value, the corners in cyclic order
+    static const label sideAxis[6] = {0, 0, 1, 1, 2, 2};
+    static const label sideValue[6] = {0, 1, 0, 1, 0, 1};
+    static const label sideCorners[6][4] =
+    {
+        {0, 3, 7, 4}, {1, 2, 6, 5}, {0, 1, 5, 4},
+        {3, 2, 6, 7}, {0, 1, 2, 3}, {4, 5, 6, 7}
+    };
+
+    auto vertex = [&](const label n, tetVertex& tv)
+    {
+        tv.id = n;
+        tv.x = nodePoints[n];
+        tv.v = mag(f[n] - iso) < 1e-10 ? iso - 1e-10 : f[n];
+    };
+
+    // Cap-only vertices (edges of unrefined liquid faces): negative ids
+    HashTable<label, fineLattice::nodeKey, fineLattice::nodeKey::Hash<>>
+        capOnly;
+    label nCapOnly = 0;
+
+    tetVertex tv[4];
+    const tetVertex* tri[3] = {&tv[0], &tv[1], &tv[2]};
+
+    forAll(patches, patchi)
+    {
+        const polyPatch& pp = patches[patchi];
+        if (pp.coupled() || isA<emptyPolyPatch>(pp))
+        {
+            continue;
+        }
+
+        forAll(pp, i)
+        {
+            const label facei = pp.start() + i;
+            const label celli = owner[facei];
+            const face& fc = faces[facei];
+            const vector& outward = areas[facei];
+            const label ci = refinedIndex[celli];
+
+            if (ci >= 0)
+            {
+                // The side of the hex this face is
+                const FixedList<label, 8>& cc = lattice.corners(ci);
+                label side = -1;
+                for (label sd = 0; sd < 6 && side < 0; ++sd)
+                {
+                    bool all = true;
+                    for (const label m : sideCorners[sd])
+                    {
+                        all = all && fc.found(cc[m]);
+                    }
+                    if (all)
+                    {
+                        side = sd;
+                    }
+                }
+                if (side < 0)
+                {
+                    continue;
+                }
+
+                const label axis = sideAxis[side];
+                const label fixed = sideValue[side]*r;
+                auto nodeAt = [&](const label p, const label q)
+                {
+                    label ijk[3];
+                    ijk[axis] = fixed;
+                    ijk[(axis + 1) % 3] = p;
+                    ijk[(axis + 2) % 3] = q;
+                    return lattice.node(ci, ijk[0], ijk[1], ijk[2]);
+                };
+
+                for (label q = 0; q < r; ++q)
+                {
+                    for (label p = 0; p < r; ++p)
+                    {
+                        const label quad[4] =
+                        {
+                            nodeAt(p, q), nodeAt(p + 1, q),
+                            nodeAt(p + 1, q + 1), nodeAt(p, q + 1)
+                        };
+                        label m = 0;
+                        for (label k = 1; k < 4; ++k)
+                        {
+                            if (quad[k] < quad[m])
+                            {
+                                m = k;
+                            }
+                        }
+                        vertex(quad[m], tv[0]);
+                        vertex(quad[(m + 1) % 4], tv[1]);
+                        vertex(quad[(m + 2) % 4], tv[2]);
+                        cutter.cap(tri, outward);
+                        vertex(quad[(m + 2) % 4], tv[1]);
+                        vertex(quad[(m + 3) % 4], tv[2]);
+                        cutter.cap(tri, outward);
+                    }
+                }
+            }
+            else if (!nonHex.test(celli) && cellFraction[celli] > iso)
+            {
+                // Unrefined liquid cell: fan from the face centre to the
+                // face's subdivided edges (the nodes of neighbouring
+                // refined faces where they exist)
+                tv[0].id = -2 - nCapOnly++;
+                tv[0].x = mesh.faceCentres()[facei];
+                tv[0].v = 1;
+
+                forAll(fc, k)
+                {
+                    for (label t = 0; t <= r; ++t)
+                    {
+                        fineLattice::nodeKey key(-1);
+                        label a = fc[k];
+                        label b = fc.nextLabel(k);
+                        label wa = (r - t)*r2;
+                        label wb = t*r2;
+                        if (b < a)
+                        {
+                            std::swap(a, b);
+                            std::swap(wa, wb);
+                        }
+                        label nPair = 0;
+                        if (wa)
+                        {
+                            key[0] = a;
+                            key[1] = wa;
+                            ++nPair;
+                        }
+                        if (wb)
+                        {
+                            key[2*nPair] = b;
+                            key[2*nPair + 1] = wb;
+                        }
+
+                        tetVertex& e = tv[1 + (t % 2)];
+                        const label n = lattice.findNode(key);
+                        if (n >= 0)
+                        {
+                            vertex(n, e);
+                        }
+                        else
+                        {
+                            const auto iter = capOnly.cfind(key);
+                            if (iter.found())
+                            {
+                                e.id = *iter;
+                            }
+                            else
+                            {
+                                e.id = -2 - nCapOnly++;
+                                capOnly.insert(key, e.id);
+                            }
+                            e.x = (wa*meshPoints[a] + wb*meshPoints[b])/r3;
+                            e.v = 1;
+                        }
+
+                        if (t > 0)
+                        {
+                            const tetVertex* fan[3] =
+                            {
+                                &tv[0], &tv[1 + ((t - 1) % 2)], &e
+                            };
+                            cutter.cap(fan, outward);
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    // Boundary faces of non-hex cells: their tetrahedra's face triangles
+    const labelUList& tetFaces = lattice.polyTetFaces();
+    forAll(lattice.polyTets(), teti)
+    {
+        const label facei = tetFaces[teti];
+        if (mesh.isInternalFace(facei))
+        {
+            continue;
+        }
+        const polyPatch& pp = patches[patches.whichPatch(facei)];
+        if (pp.coupled() || isA<emptyPolyPatch>(pp))
+        {
+            continue;
+        }
+        const FixedList<label, 4>& t = lattice.polyTets()[teti];
+        vertex(t[1], tv[0]);
+        vertex(t[2], tv[1]);
+        vertex(t[3], tv[2]);
+        cutter.cap(tri, areas[facei]);
+    }
 }
 
 

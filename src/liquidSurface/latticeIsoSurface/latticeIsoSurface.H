@@ -39,6 +39,14 @@ Description
     exactly two triangles.  A node value equal to the iso-value counts as
     outside, moved down by 1e-10 to avoid zero-length cuts.
 
+    Closing (optional): where the liquid touches a wall or other boundary
+    patch (not empty, not coupled), each boundary triangle of the lattice
+    (the same triangles as the tetrahedra's faces there) contributes its
+    part above the iso-value, sharing the surface's crossing points, and
+    unrefined liquid cells contribute their boundary faces (fanned to the
+    same edge subdivision); the result is a closed, watertight surface, as
+    a ray tracer needs for refraction.
+
 Usage
     \verbatim
     latticeIsoSurface surf(lattice, lattice.fraction(alpha, true), 0.5);
@@ -63,6 +71,8 @@ SourceFiles
 namespace Foam
 {
 
+class tetCutter;
+
 /*---------------------------------------------------------------------------*\
                       Class latticeIsoSurface Declaration
 \*---------------------------------------------------------------------------*/
@@ -84,16 +94,32 @@ class latticeIsoSurface
         vectorField pointNormals_;
 
 
+    // Private Member Functions
+
+        //- Cap the surface on the boundary patches (not empty or coupled)
+        //  where the liquid meets them
+        void closeBoundary
+        (
+            const fineLattice& lattice,
+            const scalarField& f,
+            const scalarField& cellFraction,
+            tetCutter& cutter
+        ) const;
+
+
 public:
 
     // Constructors
 
-        //- Extract the iso-surface f = iso of a field on the lattice nodes
+        //- Extract the iso-surface f = iso of a field on the lattice nodes.
+        //  With the coarse cell fractions given, the surface is closed on
+        //  the domain boundary: capped where the liquid touches a wall
         latticeIsoSurface
         (
             const fineLattice& lattice,
             const scalarField& f,
-            const scalar iso
+            const scalar iso,
+            const scalarField* cellFraction = nullptr
         );
 
 

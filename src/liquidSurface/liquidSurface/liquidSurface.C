@@ -28,6 +28,7 @@ Foam::liquidSurface::liquidSurface
     cloudName_(dict.getOrDefault<word>("cloud", "sphCloud")),
     kernelScale_(dict.getOrDefault<scalar>("kernelScale", 1)),
     matchVolume_(dict.getOrDefault<bool>("matchVolume", true)),
+    closeBoundary_(dict.getOrDefault<bool>("closeBoundary", true)),
     lattice_(),
     surface_(),
     fraction_()
@@ -90,7 +91,16 @@ void Foam::liquidSurface::update
     lattice_->splat(particlePositions, cells, particleVolumes, kernelScale_);
 
     fraction_ = lattice_->fraction(alpha, matchVolume_);
-    surface_.reset(new latticeIsoSurface(*lattice_, fraction_, isoValue_));
+    surface_.reset
+    (
+        new latticeIsoSurface
+        (
+            *lattice_,
+            fraction_,
+            isoValue_,
+            closeBoundary_ ? &alpha.primitiveField() : nullptr
+        )
+    );
 }
 
 

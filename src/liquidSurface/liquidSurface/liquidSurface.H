@@ -29,6 +29,7 @@ Usage
     cloud           sphCloud;
     kernelScale     1;
     matchVolume     true;
+    closeBoundary   true;
     \endverbatim
 
     \table
@@ -39,6 +40,7 @@ Usage
         cloud        | particle cloud name                  | no  | sphCloud
         kernelScale  | kernel spacing / V^(1/3) (> 0)       | no  | 1
         matchVolume  | 0.5 level encloses the liquid        | no  | true
+        closeBoundary | capped where liquid meets walls     | no  | true
     \endtable
 
 SourceFiles
@@ -86,6 +88,9 @@ class liquidSurface
 
         //- The 0.5 level encloses the liquid around every point
         bool matchVolume_;
+
+        //- Cap the surface where the liquid touches the boundary
+        bool closeBoundary_;
 
         //- The lattice of the last update
         autoPtr<fineLattice> lattice_;

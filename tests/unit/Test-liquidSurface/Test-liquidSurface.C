@@ -21,6 +21,8 @@ Description
     and only interface cells are refined.  Prints what it measured;
     FatalError on a failure.
 
+    The spheres do not touch the walls; the flat surface does, and is
+    checked open (the iso-surface alone) and closed on the walls.
     Run on a blockMesh case of the unit cube (hex cells).  With -write the
     volume fraction (alpha.water) and the particles (lagrangian/sphCloud:
     positions, volume) are also written to the start time, as input for
@@ -221,6 +223,8 @@ int main(int argc, char *argv[])
         cells[parti] = mesh.findCell(positions[parti]);
     }
 
+    // The flat surface is checked open (iso-surface only), then closed
+    dict.add("closeBoundary", mode != "flat");
     liquidSurface surface(mesh, dict);
     surface.update(alpha, positions, cells, volumes);
     surface.report(Info);
@@ -308,6 +312,23 @@ int main(int argc, char *argv[])
             mag(iso.area() - exactFlat) < 1e-9*exactFlat,
             "flat surface area equals the cross-section"
         );
+
+        // Closed on the walls: the liquid block below the surface
+        dictionary closed(dict);
+        closed.set("closeBoundary", true);
+        liquidSurface block(mesh, closed);
+        block.update(alpha, positions, cells, volumes);
+        const scalar exactBlock = exactFlat*(zFlat - domain.min().z());
+        const scalar blockError =
+            (block.surface().volume() - exactBlock)/exactBlock;
+        Info<< "closedBadEdges " << block.surface().nBadEdges()
+            << " closedVolumeError " << blockError << nl;
+        check
+        (
+            block.surface().nBadEdges() == 0,
+            "surface closed on the walls"
+        );
+        check(mag(blockError) < 3e-3, "closed volume of the liquid block");
     }
     else
     {
