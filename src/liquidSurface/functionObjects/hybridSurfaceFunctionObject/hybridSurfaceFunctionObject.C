@@ -1,0 +1,245 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     | built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM is.
+
+\*---------------------------------------------------------------------------*/
+
+#include "hybridSurfaceFunctionObject.H"
+#include "addToRunTimeSelectionTable.H"
+#include "volFields.H"
+#include "passiveParticleCloud.H"
+#include "IOField.H"
+#include "OFstream.H"
+#include "instant.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(hybridSurfaceFunctionObject, 0);
+
+    addToRunTimeSelectionTable
+    (
+        functionObject,
+        hybridSurfaceFunctionObject,
+        dictionary
+    );
+}
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::functionObjects::hybridSurfaceFunctionObject::readParticles
+(
+    DynamicList<point>& positions,
+    DynamicList<label>& cells,
+    scalarField& volumes
+) const
+{
+    const word& cloudName = surface_->cloudName();
+
+    // The solver's cloud, if it has one: its count is the reference
+    const cloud* registered = mesh_.cfindObject<cloud>(cloudName);
+    if (registered && registered->nParcels() == 0)
+    {
+        return;
+    }
+
+    const fileName cloudDir =
+        time_.timePath()/cloud::prefix/cloudName;
+
+    if (isFile(cloudDir/"positions"))
+    {
+        // Same name as the solver's cloud: it reads the same folder and
+        // does not register (the solver's stays the one in the registry)
+        passiveParticleCloud particles(mesh_, cloudName, false);
+
+        IOobject volumeIO
+        (
+            particles.fieldIOobject("volume", IOobject::MUST_READ)
+        );
+        if (!volumeIO.typeHeaderOk<IOField<scalar>>(true))
+        {
+            FatalErrorInFunction
+                << "Cloud '" << cloudName << "' has positions but no scalar"
+                << " field 'volume' (m^3) in " << cloudDir
+                << exit(FatalError);
+        }
+        IOField<scalar> volume(volumeIO);
+        if (volume.size() != particles.size())
+        {
+            FatalErrorInFunction
+                << "Cloud '" << cloudName << "' has " << particles.size()
+                << " positions but " << volume.size() << " volumes in "
+                << cloudDir << exit(FatalError);
+        }
+
+        for (const passiveParticle& p : particles)
+        {
+            positions.append(p.position());
+            cells.append(p.cell());
+        }
+        volumes = volume;
+    }
+
+    if (registered && registered->nParcels() != positions.size())
+    {
+        FatalErrorInFunction
+            << "Function object " << name() << ": the solver's cloud '"
+            << cloudName << "' has " << registered->nParcels()
+            << " particles but " << positions.size() << " were read from "
+            << cloudDir << ": the particles on disk are not those of time "
+            << time_.timeName() << " (use writeControl writeTime and keep"
+            << " the cloud written)" << exit(FatalError);
+    }
+}
+
+
+void Foam::functionObjects::hybridSurfaceFunctionObject::writeSeries
+(
+    const word& ext
+) const
+{
+    const word file = "hybridSurface." + ext;
+
+    DynamicList<instant> times;
+    for (const fileName& sub : readDir(outputDir_, fileName::DIRECTORY))
+    {
+        scalar value;
+        if (readScalar(sub, value) && isFile(outputDir_/sub/file))
+        {
+            times.append(instant(value, sub));
+        }
+    }
+    Foam::sort(times);
+
+    OFstream os(outputDir_/file + ".series");
+    os  << "{\n  \"file-series-version\" : \"1.0\",\n  \"files\" : [\n";
+    forAll(times, i)
+    {
+        os  << "    { \"name\" : \"" << times[i].name().c_str() << '/'
+            << file.c_str() << "\", \"time\" : " << times[i].value() << " }"
+            << (i + 1 < times.size() ? "," : "") << nl;
+    }
+    os  << "  ]\n}\n";
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::hybridSurfaceFunctionObject::
+hybridSurfaceFunctionObject
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    surface_(),
+    writeLattice_(false),
+    outputDir_
+    (
+        runTime.globalPath()/functionObject::outputPrefix/name
+    )
+{
+    if (Pstream::parRun())
+    {
+        FatalErrorInFunction
+            << "Function object " << name << " (hybridSurface) runs on the"
+            << " whole case only: in a parallel run it is not made; run the"
+            << " hybridSurface utility on the reconstructed case instead"
+            << exit(FatalError);
+    }
+
+    read(dict);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::functionObjects::hybridSurfaceFunctionObject::read
+(
+    const dictionary& dict
+)
+{
+    fvMeshFunctionObject::read(dict);
+
+    surface_.reset(new liquidSurface(mesh_, dict));
+    writeLattice_ = dict.getOrDefault<bool>("writeLattice", false);
+
+    return true;
+}
+
+
+bool Foam::functionObjects::hybridSurfaceFunctionObject::execute()
+{
+    return true;
+}
+
+
+bool Foam::functionObjects::hybridSurfaceFunctionObject::write()
+{
+    liquidSurface& surface = *surface_;
+
+    const volScalarField* alphaPtr =
+        mesh_.cfindObject<volScalarField>(surface.fieldName());
+    if (!alphaPtr)
+    {
+        FatalErrorInFunction
+            << "Function object " << name() << ": entry 'field': no"
+            << " volScalarField '" << surface.fieldName() << "' in the"
+            << " registry of the mesh" << exit(FatalError);
+    }
+
+    DynamicList<point> positions;
+    DynamicList<label> cells;
+    scalarField volumes;
+    readParticles(positions, cells, volumes);
+
+    Log << type() << ' ' << name() << " write:" << nl
+        << "    particles              : " << positions.size()
+        << " (cloud " << surface.cloudName() << ')' << nl;
+
+    surface.update(*alphaPtr, positions, cells, volumes);
+    if (log)
+    {
+        surface.report(Info);
+    }
+
+    const word timeName = time_.timeName();
+    mkDir(outputDir_/timeName);
+    const fileName vtp = outputDir_/timeName/"hybridSurface.vtp";
+    const fileName vtu = outputDir_/timeName/"hybridSurface.vtu";
+
+    surface.surface().write(vtp, instant(time_.value(), timeName));
+    surface.surface().writeVtu(vtu);
+
+    writeSeries("vtp");
+    writeSeries("vtu");
+
+    if (writeLattice_)
+    {
+        const fileName latticeFile =
+            outputDir_/timeName/"hybridSurfaceLattice.vtu";
+        surface.lattice().writeVtu(latticeFile, surface.fraction());
+        Log << "    wrote " << latticeFile << nl;
+    }
+
+    Log << "    wrote " << vtp << nl << endl;
+
+    return true;
+}
+
+
+// ************************************************************************* //
