@@ -29,6 +29,21 @@ def ledger(case):
     return {name: data[:, i] for i, name in enumerate(header)}
 
 
+def alpha_range(log):
+    """The lowest and highest alpha the steps of a log end with: per step,
+    the last Min/Max(alpha.water) printed (after all MULES corrections and
+    sub-cycles, or after the solver's conservative bounding)."""
+    lo, hi = math.inf, -math.inf
+    for step in re.split(r"^Time = ", log, flags=re.M)[1:]:
+        found = re.findall(
+            r"Min\(alpha.water\) = (\S+)\s+Max\(alpha.water\) = (\S+)",
+            step)
+        if found:
+            lo = min(lo, float(found[-1][0]))
+            hi = max(hi, float(found[-1][1]))
+    return lo, hi
+
+
 def make_splash(dest, speed=3.0, gamma=0.25, max_co=0.5, spacing=0.5,
                 end_time=0.04, sub_cycles=3):
     """A meshed, initialised copy of the drop splash: a drop of radius
@@ -72,13 +87,7 @@ def run_and_check(case, timeout=600):
     result = {"exit": proc.returncode, "steps": len(
         re.findall(r"^Time = ", log, flags=re.M))}
     result["nan"] = bool(re.search(r"\b(nan|inf)\b", log, flags=re.I))
-    finals = re.findall(
-        r"Min\(alpha.water\) = (\S+)\s+Max\(alpha.water\) = (\S+)", log)
-    # The last line of each step is the alpha after all corrections
-    result["alphaMin"] = min(float(a) for a, _ in finals) if finals \
-        else math.nan
-    result["alphaMax"] = max(float(b) for _, b in finals) if finals \
-        else math.nan
+    result["alphaMin"], result["alphaMax"] = alpha_range(log)
     counts = [int(n) for n in re.findall(
         r"^Cloud sphCloud: particles = (\d+)", log, flags=re.M)]
     result["particlesMax"] = max(counts) if counts else 0

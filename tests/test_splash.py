@@ -13,6 +13,7 @@ import pytest
 from foamlib import FoamCase
 
 from conftest import read_ledger, run
+from splashcase import alpha_range
 
 CASE = Path(__file__).resolve().parent / "cases" / "dropSplash2D"
 
@@ -27,12 +28,6 @@ def cloud_counts(log):
             log, flags=re.M,
         )
     ])
-
-
-def alpha_range(log):
-    lo = [float(x) for x in re.findall(r"Min\(alpha.water\) = (\S+)", log)]
-    hi = [float(x) for x in re.findall(r"Max\(alpha.water\) = (\S+)", log)]
-    return min(lo), max(hi)
 
 
 @pytest.fixture

@@ -8,22 +8,17 @@ import pytest
 
 from splashcase import make_splash, run_and_check
 
-# At maxCo = maxAlphaCo = 1 MULES leaves alpha outside [0, 1] by more than
-# 1e-6 (measured: 1.00006 and -1.02e-6 with 3 alpha sub-cycles), as stock
-# interFoam does; holding the bound there by default is still to be done
-# (issue 7).  Strict, so that the fix shows.
-ALPHA_BOUND_AT_CO_1 = pytest.mark.xfail(
-    strict=True,
-    reason="MULES overshoot beyond 1e-6 at maxCo = maxAlphaCo = 1",
-)
-
+# At maxCo = maxAlphaCo = 1 MULES alone leaves alpha beyond 1e-6 (measured:
+# 1.00006 and -1.02e-6 with 3 alpha sub-cycles); with a cloud the solver
+# repairs such overshoots conservatively (alphaBounding), so these cases
+# hold the bound too.
 CASES = [
     # speed, gamma, maxCo, spacing
     (0.5, 0.25, 0.5, 0.5),
     (3.0, 0.1, 0.5, 0.25),
     (10.0, 0.25, 0.5, 0.5),
-    pytest.param(10.0, 0.9, 1.0, 0.5, marks=ALPHA_BOUND_AT_CO_1),
-    pytest.param(3.0, 0.5, 1.0, 0.5, marks=ALPHA_BOUND_AT_CO_1),
+    (10.0, 0.9, 1.0, 0.5),
+    (3.0, 0.5, 1.0, 0.5),
     (3.0, 0.05, 0.1, 0.5),
 ]
 

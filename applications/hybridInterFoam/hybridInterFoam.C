@@ -160,6 +160,8 @@ int main(int argc, char *argv[])
 
             ledger.recordBoundaryFlux(rhoPhi, phi, rho1, rho2);
 
+            #include "sphBoundAlpha.H"
+
             mixture.correct();
 
             if (pimple.frozenFlow())

@@ -28,6 +28,7 @@ Foam::sphCoupling::sphCoupling
     seeding_(),
     absorption_(),
     dynamics_(),
+    bounding_(),
     solutionD_(alpha.mesh().solutionD()),
     nSeeded_(0),
     nAbsorbed_(0),
@@ -41,6 +42,11 @@ Foam::sphCoupling::sphCoupling
     }
 
     const dictionary& subModels = cloud_.subModels();
+
+    if (cloud_.solution().getOrDefault<bool>("boundAlpha", true))
+    {
+        bounding_.reset(new alphaBounding(mesh_));
+    }
 
     seeding_ = seedingModel::New(subModels, mesh_);
     absorption_ = absorptionModel::New(subModels, mesh_);
@@ -180,6 +186,28 @@ void Foam::sphCoupling::seedParticles()
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::sphCoupling::boundAlpha(volScalarField& alpha) const
+{
+    if (!bounding_.valid())
+    {
+        return false;
+    }
+
+    const label nRepairs = bounding_->correct(alpha);
+
+    if (nRepairs)
+    {
+        Info<< "Bounded " << alpha.name() << ": " << nRepairs
+            << " cell repairs  Min(" << alpha.name() << ") = "
+            << gMin(alpha.primitiveField())
+            << "  Max(" << alpha.name() << ") = "
+            << gMax(alpha.primitiveField()) << endl;
+    }
+
+    return nRepairs > 0;
+}
+
 
 void Foam::sphCoupling::evolve()
 {

@@ -34,7 +34,7 @@ Usage
     constant/sphCloudProperties (see sphCloud, seedingModel):
     \verbatim
     active          true;
-    solution        { restitution 0.5; }
+    solution        { restitution 0.5; boundAlpha true; }
     constantProperties { rho0 1000; }
     subModels
     {
@@ -67,6 +67,7 @@ SourceFiles
 #include "seedingModel.H"
 #include "absorptionModel.H"
 #include "sphMorrisDynamics.H"
+#include "alphaBounding.H"
 #include "volFields.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -111,6 +112,9 @@ class sphCoupling
 
         //- SPH dynamics
         autoPtr<sphMorrisDynamics> dynamics_;
+
+        //- Conservative repair of MULES's overshoots (solution boundAlpha)
+        autoPtr<alphaBounding> bounding_;
 
         //- Directions SPH moves in (the mesh's solution directions)
         Vector<label> solutionD_;
@@ -185,6 +189,11 @@ public:
         {
             return stepOutflow_;
         }
+
+        //- After the alpha equation: repair alpha's overshoots
+        //  conservatively (alphaBounding) if solution { boundAlpha } is
+        //  on (the default).  Returns true if alpha changed.
+        bool boundAlpha(volScalarField& alpha) const;
 
         //- One grid time step of exchange: SPH, absorption, seeding.
         //  Changes alpha (and U); the caller updates what depends on them.

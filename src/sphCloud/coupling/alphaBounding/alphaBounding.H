@@ -1,0 +1,97 @@
+/*---------------------------------------------------------------------------*\
+  hybridInterFoam: a VOF solver that hands under-resolved liquid to SPH
+  particles. Part of the hybridInterFoam project, built on OpenFOAM v1912.
+-------------------------------------------------------------------------------
+Class
+    Foam::alphaBounding
+
+Description
+    A conservative repair of the small over- and undershoots that MULES
+    leaves in alpha: a cell below 0 takes the missing volume from its face
+    neighbours in proportion to the liquid they hold, a cell above 1 gives
+    the excess to its face neighbours in proportion to the room they have,
+    never taking a neighbour below 0 or above 1.  The total liquid volume is
+    unchanged to round-off, so the volume ledger stays closed.
+
+    MULES keeps alpha in [0, 1] only approximately; in splashes, where
+    seeding empties part of a surface cell at once, and at Courant numbers
+    near 1, it leaves overshoots of 1e-6 to 1e-3.  The repair acts only on
+    cells outside [0, 1]; a few passes settle what a first pass leaves in
+    neighbours that were themselves out of bounds.  Face neighbours across
+    processor boundaries are not used: a violation there waits for the next
+    step.
+
+    hybridInterFoam applies it after the alpha equation when a particle
+    cloud is active (solution { boundAlpha true; } in sphCloudProperties,
+    the default); without a cloud the solver stays interFoam's.
+
+Usage
+    \verbatim
+    alphaBounding bounding(mesh, 3);
+    const label n = bounding.correct(alpha1);
+    \endverbatim
+
+SourceFiles
+    alphaBounding.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef alphaBounding_H
+#define alphaBounding_H
+
+#include "volFields.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class alphaBounding Declaration
+\*---------------------------------------------------------------------------*/
+
+class alphaBounding
+{
+    // Private Data
+
+        //- The mesh
+        const fvMesh& mesh_;
+
+        //- Passes over the cells outside the bounds
+        const label nPasses_;
+
+
+    // Private Member Functions
+
+        //- Fill cell celli from its neighbours up to 0; true if it changed
+        bool fillFromNeighbours(scalarField& alpha, const label celli) const;
+
+        //- Spill cell celli's excess above 1 to its neighbours
+        bool spillToNeighbours(scalarField& alpha, const label celli) const;
+
+
+public:
+
+    // Constructors
+
+        //- Construct for a mesh with a number of passes
+        alphaBounding(const fvMesh& mesh, const label nPasses = 3);
+
+
+    // Member Functions
+
+        //- Repair alpha in place (and its boundary conditions); returns the
+        //- number of cell repairs made on all processors
+        label correct(volScalarField& alpha) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
