@@ -1,0 +1,192 @@
+"""The liquid surface at run time and its pictures (issue 4).
+
+The hybridSurface function object (libliquidSurface) writes the surface
+of src/liquidSurface while hybridInterFoam runs the drop splash of
+tests/cases/dropSplash2D; its files are checked and compared with the
+hybridSurface utility's on the same times.  bin/hybridRender turns them
+into PNG frames.  The case runs once for the module, in a temporary copy.
+"""
+
+import json
+import re
+import shutil
+
+import meshio
+import numpy as np
+import pytest
+from foamlib import FoamCase
+
+from conftest import PROJECT, run
+from test_surface import mesh_checks
+
+CASE = PROJECT / "tests" / "cases" / "dropSplash2D"
+END_TIME = 0.02
+WRITE_INTERVAL = 0.01
+TIMES = ["0.01", "0.02"]
+
+FUNCTION = """
+functions
+{
+    surface
+    {
+        type            hybridSurface;
+        libs            ("libliquidSurface.so");
+        writeControl    writeTime;
+        refinement      2;
+        writeLattice    false;
+    }
+}
+"""
+
+DICT = (
+    "FoamFile { version 2.0; format ascii; class dictionary; "
+    "object hybridSurfaceDict; }\nrefinement 2;\n"
+)
+
+
+@pytest.fixture(scope="module")
+def splash(tmp_path_factory):
+    """The drop splash run to END_TIME with the function object, then the
+    utility on the same times (-noZero), into postProcessing/hybridSurface.
+    Full write precision, so that the utility reads back the solver's
+    alpha to round-off."""
+    case = tmp_path_factory.mktemp("fo") / "dropSplash2D"
+    shutil.copytree(CASE, case)
+    shutil.copytree(case / "0.orig", case / "0")
+    control = FoamCase(case).control_dict
+    control["endTime"] = END_TIME
+    control["writeInterval"] = WRITE_INTERVAL
+    control["writePrecision"] = 17
+    with open(case / "system/controlDict", "a") as f:
+        f.write(FUNCTION)
+    (case / "system/hybridSurfaceDict").write_text(DICT)
+    run(["blockMesh"], cwd=case)
+    run(["setFields"], cwd=case)
+    solver = run(["hybridInterFoam"], cwd=case)
+    utility = run(["hybridSurface", "-noZero"], cwd=case)
+    return case, solver, utility
+
+
+def surface(case, folder, time):
+    mesh = meshio.read(
+        case / "postProcessing" / folder / time / "hybridSurface.vtu"
+    )
+    return mesh.points, mesh.cells_dict["triangle"], mesh
+
+
+def open_edges(points, triangles):
+    """Edges not shared by exactly two triangles: (edges, counts, bad
+    orientation count)."""
+    edges = np.concatenate(
+        [triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]]
+    )
+    key = np.sort(edges, axis=1)
+    sign = np.where(edges[:, 0] < edges[:, 1], 1, -1)
+    unique, inverse, count = np.unique(
+        key, axis=0, return_inverse=True, return_counts=True
+    )
+    orientation = np.zeros(len(count), dtype=int)
+    np.add.at(orientation, inverse.ravel(), sign)
+    flipped = int(np.sum((count == 2) & (orientation != 0)))
+    return unique[count != 2], count[count != 2], flipped
+
+
+def test_function_object_writes_every_write_time(splash):
+    """Per write time of the solver a .vtp and a .vtu (read by meshio),
+    the series files list them in order, the log reports the writes."""
+    case, solver, _ = splash
+    out = case / "postProcessing" / "surface"
+    written = sorted(
+        (p.name for p in case.iterdir()
+         if p.is_dir() and p.name not in ("0", "0.orig")
+         and p.name[0].isdigit()),
+        key=float,
+    )
+    assert written == TIMES
+    for t in TIMES:
+        assert (out / t / "hybridSurface.vtp").is_file()
+        points, triangles, mesh = surface(case, "surface", t)
+        assert len(triangles) > 0
+        assert mesh.point_data["Normals"].shape == points.shape
+    for ext in ("vtp", "vtu"):
+        series = json.loads(
+            (out / f"hybridSurface.{ext}.series").read_text()
+        )
+        assert [f["name"] for f in series["files"]] == [
+            f"{t}/hybridSurface.{ext}" for t in TIMES
+        ]
+        assert [f["time"] for f in series["files"]] == [
+            float(t) for t in TIMES
+        ]
+    assert solver.output.count("hybridSurface surface write:") == len(TIMES)
+
+
+def test_function_object_surface_closed(splash):
+    """2D case: every edge is shared by two oppositely oriented triangles
+    except on the empty front and back planes, where the surface ends (the
+    empty patches are not capped); with the particles present the surface
+    forms closed loops (capped by the planes it would be closed)."""
+    case, solver, _ = splash
+    for t in TIMES:
+        points, triangles, _ = surface(case, "surface", t)
+        edges, counts, flipped = open_edges(points, triangles)
+        zmin, zmax = points[:, 2].min(), points[:, 2].max()
+        tol = 1e-6 * (zmax - zmin)
+        ez = points[edges][:, :, 2]
+        on_front = np.all(np.abs(ez - zmin) < tol, axis=1)
+        on_back = np.all(np.abs(ez - zmax) < tol, axis=1)
+        print(f"time {t}: {len(triangles)} triangles, {len(edges)} edges "
+              f"on the empty planes, flipped {flipped}")
+        assert flipped == 0
+        assert np.all(counts == 1)
+        assert np.all(on_front | on_back)
+        # the rims on the planes are closed loops: every rim point ends
+        # two rim edges, so a flat cap on each plane would close it
+        for rim in (edges[on_front], edges[on_back]):
+            _, degree = np.unique(rim, return_counts=True)
+            assert len(rim) > 0 and np.all(degree == 2)
+
+
+def reported(output):
+    """(triangles, enclosed volume, area) per surface a log reports, in
+    double precision."""
+    return [
+        (int(n), float(v), float(a)) for n, v, a in re.findall(
+            r"triangles +: (\d+)\s+enclosed volume, area +: (\S+) (\S+)",
+            output,
+        )
+    ]
+
+
+def test_function_object_equals_utility(splash):
+    """The function object's surface equals the utility's on the same time:
+    same triangles and points (the files), same triangle count, enclosed
+    volume and area to round-off (the logs, double precision)."""
+    case, solver, utility = splash
+    fo, ut = reported(solver.output), reported(utility.output)
+    count = r"particles +: (\d+) \(cloud sphCloud\)"
+    fo_particles = re.findall(count, solver.output)
+    assert fo_particles == re.findall(count, utility.output)
+    assert len(fo_particles) == len(TIMES)
+    assert all(int(n) > 0 for n in fo_particles), fo_particles
+    assert len(fo) == len(ut) == len(TIMES)
+    for (fo_n, fo_v, fo_a), (ut_n, ut_v, ut_a) in zip(fo, ut):
+        print(f"{fo_n} / {ut_n} triangles, volume {fo_v!r} / {ut_v!r}, "
+              f"area {fo_a!r} / {ut_a!r}")
+        assert fo_n == ut_n
+        assert fo_v == pytest.approx(ut_v, rel=1e-12, abs=0)
+        assert fo_a == pytest.approx(ut_a, rel=1e-12, abs=0)
+    for t in TIMES:
+        fo_points, fo_tri, _ = surface(case, "surface", t)
+        ut_points, ut_tri, _ = surface(case, "hybridSurface", t)
+        _, fo_volume, fo_area = mesh_checks(
+            fo_points.astype(float), fo_tri)
+        _, ut_volume, ut_area = mesh_checks(
+            ut_points.astype(float), ut_tri)
+        print(f"time {t}: {len(fo_tri)} / {len(ut_tri)} triangles, volume "
+              f"{fo_volume:.10e} / {ut_volume:.10e}")
+        assert len(fo_tri) == len(ut_tri)
+        assert np.array_equal(fo_tri, ut_tri)
+        assert fo_volume == pytest.approx(ut_volume, rel=1e-6)
+        assert fo_area == pytest.approx(ut_area, rel=1e-6)
+        assert np.allclose(fo_points, ut_points, rtol=0, atol=1e-6)
