@@ -10,6 +10,9 @@ into PNG frames.  The case runs once for the module, in a temporary copy.
 import json
 import re
 import shutil
+import struct
+import sys
+from pathlib import Path
 
 import meshio
 import numpy as np
@@ -190,3 +193,73 @@ def test_function_object_equals_utility(splash):
         assert fo_volume == pytest.approx(ut_volume, rel=1e-6)
         assert fo_area == pytest.approx(ut_area, rel=1e-6)
         assert np.allclose(fo_points, ut_points, rtol=0, atol=1e-6)
+
+
+# ---------------------------------------------------------------------------
+# bin/hybridRender
+
+RENDER = PROJECT / "bin" / "hybridRender"
+SIZE = (320, 240)
+
+
+def png_size(path):
+    """Width and height from a PNG's signature and IHDR chunk."""
+    data = Path(path).read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n", f"{path} is not a PNG"
+    assert data[12:16] == b"IHDR"
+    return struct.unpack(">II", data[16:24])
+
+
+@pytest.fixture(scope="module")
+def frames(splash, tmp_path_factory):
+    """Frames of the splash: surfaces of the utility, particles converted
+    by foamToVTK -ascii (--convert)."""
+    pytest.importorskip("matplotlib")
+    case, _, _ = splash
+    output = tmp_path_factory.mktemp("frames")
+    result = run(
+        [sys.executable, RENDER, case, "-o", output, "--size",
+         f"{SIZE[0]}x{SIZE[1]}", "--elevation", "15", "--azimuth", "-70",
+         "--convert"],
+        cwd=case, log="log.hybridRender",
+    )
+    return output, result
+
+
+def test_render_frames(frames):
+    """One PNG per surface time, of the requested size, not blank, with
+    the particles drawn; no ffmpeg: a message, no animation."""
+    from matplotlib.image import imread
+
+    output, result = frames
+    written = sorted(output.glob("frame_*.png"))
+    assert [p.name for p in written] == [
+        f"frame_{i:04d}.png" for i in range(len(TIMES))
+    ]
+    for path in written:
+        assert png_size(path) == SIZE
+        pixels = imread(path)
+        assert pixels.shape[:2] == (SIZE[1], SIZE[0])
+        assert pixels[..., :3].var() > 0
+        # the particle colour (#d9480f) is in the picture
+        rgb = pixels[..., :3]
+        orange = np.all(
+            np.abs(rgb - np.array([0xd9, 0x48, 0x0f]) / 255) < 0.1, axis=-1
+        )
+        print(f"{path.name}: variance {rgb.var():.4f}, "
+              f"{int(orange.sum())} particle pixels")
+        assert orange.sum() > 0
+    if shutil.which("ffmpeg") is None:
+        assert "ffmpeg is not on PATH" in result.output
+    else:
+        assert (output / "hybridRender.mp4").stat().st_size > 0
+
+
+def test_render_bad_size(splash):
+    """A size that is not WIDTHxHEIGHT: a usage error naming it."""
+    pytest.importorskip("matplotlib")
+    case, _, _ = splash
+    result = run([sys.executable, RENDER, case, "--size", "big"],
+                 cwd=case, check=False, log="log.hybridRender.bad")
+    assert result.returncode == 2
+    assert "size 'big' is not WIDTHxHEIGHT" in result.output
