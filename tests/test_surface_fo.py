@@ -195,6 +195,24 @@ def test_function_object_equals_utility(splash):
         assert np.allclose(fo_points, ut_points, rtol=0, atol=1e-6)
 
 
+def test_function_object_bad_setting(tmp_path):
+    """A bad entry in the function object's dictionary stops the solver
+    at the start with a fatal IO error naming the entry and controlDict."""
+    case = tmp_path / "dropSplash2D"
+    shutil.copytree(CASE, case)
+    shutil.copytree(case / "0.orig", case / "0")
+    FoamCase(case).control_dict["endTime"] = WRITE_INTERVAL
+    with open(case / "system/controlDict", "a") as f:
+        f.write(FUNCTION.replace("refinement      2;", "refinement 0;"))
+    run(["blockMesh"], cwd=case)
+    result = run(["hybridInterFoam"], cwd=case, check=False)
+    assert result.returncode != 0
+    assert "FOAM FATAL IO ERROR" in result.output
+    assert "Entry 'refinement' is 0" in result.output
+    assert "controlDict" in result.output
+    assert not (case / "postProcessing" / "surface").exists()
+
+
 # ---------------------------------------------------------------------------
 # bin/hybridRender
 
