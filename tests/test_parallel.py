@@ -338,6 +338,128 @@ def test_cloud_crosses_processor_boundary(serial, tmp_path):
     assert vol_end == pytest.approx(vol0, rel=1e-12)
 
 
+def cloud_points(case, time):
+    """Particle positions keyed by originId, from the cloud's 'positions'
+    file (coordinates at the case's write precision) and its originId."""
+    cloud = Path(case) / str(time) / "lagrangian" / "sphCloud"
+    xyz = [
+        np.array(m.split(), dtype=float) for m in re.findall(
+            r"^\(([^()]*)\) -?\d+", (cloud / "positions").read_text(),
+            flags=re.M)
+    ]
+    ids = cloud_field(cloud, "originId").astype(int)
+    assert len(ids) == len(xyz)
+    points = {}
+    for oid, p in zip(ids, xyz):
+        points.setdefault(int(oid), []).append(p)
+    return points
+
+
+def write_clump(case, time, centre, n, spacing, speed, volume):
+    """A square clump of n x n particles in the plane z = 0.5 dz, moving
+    towards x = centre[0] from both sides at speed, written as a cloud in
+    the old 'positions' format (coordinates and a start cell), which the
+    cloud reads and locates."""
+    cloud = Path(case) / str(time) / "lagrangian" / "sphCloud"
+    cloud.mkdir(parents=True, exist_ok=True)
+    z = 0.5 * 0.2 * 0.025
+    pts = [
+        (centre[0] + (i - (n - 1) / 2) * spacing,
+         centre[1] + (j - (n - 1) / 2) * spacing, z)
+        for i in range(n) for j in range(n)
+    ]
+    vel = [(-speed if x > centre[0] else speed, 0.0, 0.0) for x, _, _ in pts]
+
+    def header(cls, obj):
+        return ("FoamFile\n{\n    version 2.0;\n    format ascii;\n"
+                f"    class {cls};\n    object {obj};\n}}\n\n")
+
+    def write(name, cls, values):
+        (cloud / name).write_text(
+            header(cls, name) + f"{len(values)}\n(\n"
+            + "\n".join(values) + "\n)\n")
+
+    write("positions", "Cloud<sphParcel>",
+          [f"({x!r} {y!r} {zz!r}) 0" for x, y, zz in pts])
+    write("U", "vectorField", [f"({u!r} {v!r} {w!r})" for u, v, w in vel])
+    write("volume", "scalarField", [repr(volume)] * len(pts))
+    write("rho", "scalarField", ["1000"] * len(pts))
+    write("age", "scalarField", ["0"] * len(pts))
+    write("originId", "labelField", [str(k + 1) for k in range(len(pts))])
+    write("origId", "labelField", [str(k) for k in range(len(pts))])
+    write("origProcId", "labelField", ["0"] * len(pts))
+    uniform = Path(case) / str(time) / "uniform" / "lagrangian" / "sphCloud"
+    uniform.mkdir(parents=True, exist_ok=True)
+    (uniform / "cloudProperties").write_text(
+        header("dictionary", "cloudProperties") + "geometry positions;\n")
+    return len(pts)
+
+
+def test_sph_forces_across_processors(tmp_path):
+    """SPH neighbours cross processor boundaries: a clump of 100 particles
+    squeezed towards the x = 0.1 m split from both sides (so that pressure
+    and viscous forces act across it) moves over 10 grid steps of SPH only
+    (no seeding, no absorption, no liquid) on two processors as it does in
+    the serial run.  Not to round-off: each sub-step sees the other
+    processor's particles as they were at its start, while the serial run
+    evaluates the rates at the predicted positions.  Measured: 2.5 mm of
+    motion, serial and parallel 1e-7 m apart with the halo exchange, 4e-5 m
+    apart without it (the particles on each side then miss the other
+    side's)."""
+    cases = {}
+    for name in ("serial", "parallel"):
+        case = prepare(tmp_path / name)
+        for f in (case / "0").iterdir():
+            if f.name == "alpha.water":
+                FoamFieldFile(f).internal_field = 0
+        props = FoamFile(case / "constant" / "sphCloudProperties")
+        props["subModels"]["seedingModel"] = "none"
+        props["subModels"]["absorptionModel"] = "none"
+        control = FoamCase(case).control_dict
+        control["adjustTimeStep"] = False
+        control["deltaT"] = 0.0005
+        control["endTime"] = 0.005
+        control["writeControl"] = "timeStep"
+        control["writeInterval"] = 10
+        n = write_clump(case, 0, (0.1, 0.15), 10, 0.002, 0.5, 1.5e-8)
+        cases[name] = case
+
+    run(["hybridInterFoam"], cases["serial"])
+    par = cases["parallel"]
+    write_decompose_dict(par, 2, "simple", (2, 1, 1))
+    run(["decomposePar"], par)
+    # decomposePar writes barycentric 'coordinates' but copies the
+    # hand-written uniform properties that name 'positions'
+    for k in (0, 1):
+        props = par / f"processor{k}" / "0" / "uniform" / "lagrangian" / \
+            "sphCloud" / "cloudProperties"
+        props.parent.mkdir(parents=True, exist_ok=True)
+        props.write_text(
+            "FoamFile\n{\n    version 2.0;\n    format ascii;\n"
+            "    class dictionary;\n    object cloudProperties;\n}\n\n"
+            "geometry coordinates;\n")
+    counts = [len(cloud_field(par / f"processor{k}" / "0" / "lagrangian"
+                              / "sphCloud", "originId")) for k in (0, 1)]
+    assert min(counts) > 0 and sum(counts) == n, counts
+    rc, out = mpirun(["hybridInterFoam"], par, 2, "log.hybridInterFoam")
+    assert rc == 0, out[-3000:]
+    run(["reconstructPar", "-latestTime"], par)
+
+    a = cloud_points(cases["serial"], 0.005)
+    b = cloud_points(par, 0.005)
+    assert len(a) == len(b) == n
+    # the clump is squeezed: it moved, and densities rose (forces acted)
+    start = {k + 1: p for k, p in enumerate(
+        (0.1 + (i - 4.5) * 0.002, 0.15 + (j - 4.5) * 0.002)
+        for i in range(10) for j in range(10))}
+    moved = max(float(np.hypot(*(a[k][0][:2] - start[k]))) for k in a)
+    diff = max(float(np.abs(a[k][0] - b[k][0]).max()) for k in a)
+    print(f"{n} particles, moved up to {moved:.3g} m; largest difference "
+          f"between serial and 2 processors {diff:.3g} m")
+    assert moved > 1e-3
+    assert diff < 1e-6
+
+
 def test_failing_rank_ends_the_run(tmp_path):
     """A field that is bad on processor1 only (decomposed, then corrupted)
     ends the whole parallel run with a non-zero exit within the timeout;

@@ -30,6 +30,7 @@ Foam::sphCoupling::sphCoupling
     dynamics_(),
     bounding_(),
     solutionD_(alpha.mesh().solutionD()),
+    procBounds_(),
     nSeeded_(0),
     nAbsorbed_(0),
     nSubSteps_(0),
@@ -61,6 +62,14 @@ Foam::sphCoupling::sphCoupling
         )
     );
 
+    if (Pstream::parRun())
+    {
+        procBounds_.setSize(Pstream::nProcs());
+        procBounds_[Pstream::myProcNo()] = boundBox(mesh_.points(), false);
+        Pstream::gatherList(procBounds_);
+        Pstream::scatterList(procBounds_);
+    }
+
     if (mag(cloud_.rho0() - rhoLiquid_) > 1e-6*rhoLiquid_)
     {
         WarningInFunction
@@ -78,11 +87,163 @@ Foam::sphCoupling::sphCoupling
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+void Foam::sphCoupling::setTrackVelocities
+(
+    const scalar deltaT,
+    const UList<point>& x0,
+    const UList<point>& x,
+    const UList<vector>& u,
+    const UList<scalar>& rho
+)
+{
+    label i = 0;
+    for (sphParcel& p : cloud_)
+    {
+        vector d = x[i] - x0[i];
+        vector uEnd = u[i];
+        for (direction cmpt = 0; cmpt < vector::nComponents; ++cmpt)
+        {
+            if (solutionD_[cmpt] < 0)
+            {
+                d[cmpt] = 0;
+                uEnd[cmpt] = 0;
+            }
+        }
+        p.U() = d/deltaT;
+        p.UEnd() = uEnd;
+        p.rho() = rho[i];
+        ++i;
+    }
+}
+
+
+Foam::sphBoundaryParticles Foam::sphCoupling::exchangeHalo
+(
+    const UList<point>& x,
+    const UList<vector>& u,
+    const UList<scalar>& mass,
+    const UList<scalar>& rho
+) const
+{
+    const scalar reach =
+        1.5*dynamics_->kernel().supportRadius(dynamics_->h());
+    const scalar reach2 = sqr(reach);
+
+    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+
+    forAll(procBounds_, proci)
+    {
+        if (proci == Pstream::myProcNo())
+        {
+            continue;
+        }
+
+        const boundBox& bb = procBounds_[proci];
+
+        DynamicList<point> hx;
+        DynamicList<vector> hu;
+        DynamicList<scalar> hm;
+        DynamicList<scalar> hrho;
+
+        forAll(x, i)
+        {
+            if (magSqr(x[i] - bb.nearest(x[i])) < reach2)
+            {
+                hx.append(x[i]);
+                hu.append(u[i]);
+                hm.append(mass[i]);
+                hrho.append(rho[i]);
+            }
+        }
+
+        UOPstream os(proci, pBufs);
+        os  << hx << hu << hm << hrho;
+    }
+
+    pBufs.finishedSends();
+
+    DynamicList<point> allX;
+    DynamicList<vector> allU;
+    DynamicList<scalar> allM;
+    DynamicList<scalar> allRho;
+
+    forAll(procBounds_, proci)
+    {
+        if (proci == Pstream::myProcNo())
+        {
+            continue;
+        }
+
+        UIPstream is(proci, pBufs);
+        pointField hx(is);
+        vectorField hu(is);
+        scalarField hm(is);
+        scalarField hrho(is);
+
+        allX.append(hx);
+        allU.append(hu);
+        allM.append(hm);
+        allRho.append(hrho);
+    }
+
+    sphBoundaryParticles halo(allX, allU, allM, rhoLiquid_);
+    halo.rho() = allRho;
+
+    return halo;
+}
+
+
+Foam::label Foam::sphCoupling::advanceParallel
+(
+    const scalar deltaT,
+    UList<point>& x,
+    UList<vector>& u,
+    const UList<scalar>& mass,
+    UList<scalar>& rho
+)
+{
+    // One stable sub-step for all processors, from their own particles
+    scalar dtStable = GREAT;
+    if (x.size())
+    {
+        dtStable = dynamics_->stableDeltaT
+        (
+            x, u, mass, rho, exchangeHalo(x, u, mass, rho)
+        );
+    }
+    else
+    {
+        exchangeHalo(x, u, mass, rho);
+    }
+    reduce(dtStable, minOp<scalar>());
+
+    if (dtStable >= GREAT)
+    {
+        return 0;
+    }
+
+    const label nSub = max(label(1), label(std::ceil(deltaT/dtStable)));
+    const scalar dt = deltaT/nSub;
+
+    for (label sub = 0; sub < nSub; ++sub)
+    {
+        sphBoundaryParticles halo(exchangeHalo(x, u, mass, rho));
+
+        if (x.size())
+        {
+            dynamics_->advance(dt, x, u, mass, rho, halo);
+        }
+    }
+
+    return nSub;
+}
+
+
 void Foam::sphCoupling::advanceParticles(const scalar deltaT)
 {
     const label n = cloud_.size();
 
-    if (n)
+    if (n || Pstream::parRun())
     {
         pointField x(n);
         vectorField u(n);
@@ -101,26 +262,16 @@ void Foam::sphCoupling::advanceParticles(const scalar deltaT)
 
         const pointField x0(x);
 
-        nSubSteps_ = dynamics_->advance(deltaT, x, u, mass, rho);
+        // In parallel every processor takes part in the halo exchanges,
+        // with or without particles of its own
+        nSubSteps_ =
+        (
+            Pstream::parRun()
+          ? advanceParallel(deltaT, x, u, mass, rho)
+          : dynamics_->advance(deltaT, x, u, mass, rho)
+        );
 
-        i = 0;
-        for (sphParcel& p : cloud_)
-        {
-            vector d = x[i] - x0[i];
-            vector uEnd = u[i];
-            for (direction cmpt = 0; cmpt < vector::nComponents; ++cmpt)
-            {
-                if (solutionD_[cmpt] < 0)
-                {
-                    d[cmpt] = 0;
-                    uEnd[cmpt] = 0;
-                }
-            }
-            p.U() = d/deltaT;
-            p.UEnd() = uEnd;
-            p.rho() = rho[i];
-            ++i;
-        }
+        setTrackVelocities(deltaT, x0, x, u, rho);
     }
 
     nSubSteps_ = returnReduce(nSubSteps_, maxOp<label>());

@@ -30,6 +30,14 @@ Description
     In 2D cases (one cell across, empty patches) SPH acts in the plane of
     the mesh: the displacement normal to it is zero.
 
+    In parallel, each SPH sub-step sees the particles of the other
+    processors that lie within 1.5 kernel supports of its own domain's
+    bounding box, exchanged through Pstream (PstreamBuffers) before the
+    sub-step, as fixed neighbours with their current velocity and density;
+    the sub-step is the smallest stable one of all processors, so every
+    processor takes the same number.  Particles move to their new processor
+    when they are tracked at the end of the grid step (Cloud::move).
+
 Usage
     constant/sphCloudProperties (see sphCloud, seedingModel):
     \verbatim
@@ -119,6 +127,9 @@ class sphCoupling
         //- Directions SPH moves in (the mesh's solution directions)
         Vector<label> solutionD_;
 
+        //- In parallel: each processor's bounding box (for the halo)
+        List<boundBox> procBounds_;
+
         // Statistics of the last step (all processors)
 
             label nSeeded_;
@@ -131,6 +142,40 @@ class sphCoupling
 
         //- Advance the particles by SPH over deltaT and track them
         void advanceParticles(const scalar deltaT);
+
+        //- In parallel, advance the SPH state by deltaT in sub-steps of a
+        //- global stable size, each with the other processors' particles
+        //- within reach as fixed neighbours (the halo); returns the number
+        //- of sub-steps
+        label advanceParallel
+        (
+            const scalar deltaT,
+            UList<point>& x,
+            UList<vector>& u,
+            const UList<scalar>& mass,
+            UList<scalar>& rho
+        );
+
+        //- Give each parcel the step's mean velocity (the SPH displacement
+        //- over deltaT) to track with, its end velocity and its density
+        void setTrackVelocities
+        (
+            const scalar deltaT,
+            const UList<point>& x0,
+            const UList<point>& x,
+            const UList<vector>& u,
+            const UList<scalar>& rho
+        );
+
+        //- The other processors' particles within reach of this one's
+        //- domain: fixed neighbours for one SPH sub-step (collective)
+        sphBoundaryParticles exchangeHalo
+        (
+            const UList<point>& x,
+            const UList<vector>& u,
+            const UList<scalar>& mass,
+            const UList<scalar>& rho
+        ) const;
 
         //- Return particles that fell back into liquid to alpha, and
         //- their momentum to U
