@@ -61,8 +61,9 @@ def main():
         row = dict(speed=speed, gamma=gamma, maxCo=co, spacing=spacing,
                    **r, **{"pass": passed(r)})
         rows.append(row)
-        print(" ".join(f"{str(row[f]):>10.10s}" for f in fields),
-              flush=True)
+        print(" ".join(
+            f"{row[f]:>10.3g}" if isinstance(row[f], float)
+            else f"{str(row[f]):>10s}" for f in fields), flush=True)
         with open(opts.csv, "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
             w.writeheader()
