@@ -61,43 +61,10 @@ SourceFiles
 #include "fvCFD.H"
 #include "timeSelector.H"
 #include "liquidSurface.H"
-#include "passiveParticleCloud.H"
-#include "IOField.H"
-#include "OFstream.H"
 
 using namespace Foam;
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
-
-//- Write <dir>/hybridSurface.<ext>.series listing every time directory of
-//  dir that holds hybridSurface.<ext>, in time order (ParaView file series,
-//  JSON); times written by earlier runs stay listed
-void writeSeries(const fileName& dir, const word& ext)
-{
-    const word file = "hybridSurface." + ext;
-
-    DynamicList<instant> times;
-    for (const fileName& sub : readDir(dir, fileName::DIRECTORY))
-    {
-        scalar value;
-        if (readScalar(sub, value) && isFile(dir/sub/file))
-        {
-            times.append(instant(value, sub));
-        }
-    }
-    Foam::sort(times);
-
-    OFstream os(dir/file + ".series");
-    os  << "{\n  \"file-series-version\" : \"1.0\",\n  \"files\" : [\n";
-    forAll(times, i)
-    {
-        os  << "    { \"name\" : \"" << times[i].name().c_str() << '/'
-            << file.c_str() << "\", \"time\" : " << times[i].value() << " }"
-            << (i + 1 < times.size() ? "," : "") << nl;
-    }
-    os  << "  ]\n}\n";
-}
-
 
 int main(int argc, char *argv[])
 {
@@ -200,44 +167,7 @@ int main(int argc, char *argv[])
         DynamicList<label> cells;
         scalarField volumes;
 
-        const fileName cloudDir =
-            runTime.timePath()/cloud::prefix/surface.cloudName();
-        if (isFile(cloudDir/"positions"))
-        {
-            passiveParticleCloud particles
-            (
-                mesh,
-                surface.cloudName(),
-                false
-            );
-            IOobject volumeIO
-            (
-                particles.fieldIOobject("volume", IOobject::MUST_READ)
-            );
-            if (!volumeIO.typeHeaderOk<IOField<scalar>>(true))
-            {
-                FatalErrorInFunction
-                    << "Cloud '" << surface.cloudName() << "' has positions"
-                    << " but no scalar field 'volume' (m^3) in "
-                    << cloudDir << exit(FatalError);
-            }
-            IOField<scalar> volume(volumeIO);
-            if (volume.size() != particles.size())
-            {
-                FatalErrorInFunction
-                    << "Cloud '" << surface.cloudName() << "' has "
-                    << particles.size() << " positions but "
-                    << volume.size() << " volumes in " << cloudDir
-                    << exit(FatalError);
-            }
-
-            for (const passiveParticle& p : particles)
-            {
-                positions.append(p.position());
-                cells.append(p.cell());
-            }
-            volumes = volume;
-        }
+        surface.readParticles(positions, cells, volumes);
         Info<< "    particles              : " << positions.size()
             << " (cloud " << surface.cloudName() << ')' << nl;
 
@@ -252,8 +182,8 @@ int main(int argc, char *argv[])
         surface.surface().write(vtp, instant(t.value(), timeName));
         surface.surface().writeVtu(vtu);
 
-        writeSeries(outputDir, "vtp");
-        writeSeries(outputDir, "vtu");
+        liquidSurface::writeSeries(outputDir, "vtp");
+        liquidSurface::writeSeries(outputDir, "vtu");
 
         if (writeLattice)
         {

@@ -12,6 +12,10 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "liquidSurface.H"
+#include "passiveParticleCloud.H"
+#include "IOField.H"
+#include "OFstream.H"
+#include "instant.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -137,6 +141,81 @@ void Foam::liquidSurface::report(Ostream& os) const
             << lat.nLostParticles() << " particles are outside the mesh or"
             << " have no hexahedral cell within reach: not splatted" << endl;
     }
+}
+
+
+void Foam::liquidSurface::readParticles
+(
+    DynamicList<point>& positions,
+    DynamicList<label>& cells,
+    scalarField& volumes
+) const
+{
+    const fileName cloudDir =
+        mesh_.time().timePath()/cloud::prefix/cloudName_;
+
+    if (!isFile(cloudDir/"positions"))
+    {
+        return;
+    }
+
+    // Does not register: a solver's cloud of the same name stays the one
+    // in the registry
+    passiveParticleCloud particles(mesh_, cloudName_, false);
+
+    IOobject volumeIO
+    (
+        particles.fieldIOobject("volume", IOobject::MUST_READ)
+    );
+    if (!volumeIO.typeHeaderOk<IOField<scalar>>(true))
+    {
+        FatalErrorInFunction
+            << "Cloud '" << cloudName_ << "' has positions but no scalar"
+            << " field 'volume' (m^3) in " << cloudDir
+            << exit(FatalError);
+    }
+    IOField<scalar> volume(volumeIO);
+    if (volume.size() != particles.size())
+    {
+        FatalErrorInFunction
+            << "Cloud '" << cloudName_ << "' has " << particles.size()
+            << " positions but " << volume.size() << " volumes in "
+            << cloudDir << exit(FatalError);
+    }
+
+    for (const passiveParticle& p : particles)
+    {
+        positions.append(p.position());
+        cells.append(p.cell());
+    }
+    volumes = volume;
+}
+
+
+void Foam::liquidSurface::writeSeries(const fileName& dir, const word& ext)
+{
+    const word file = "hybridSurface." + ext;
+
+    DynamicList<instant> times;
+    for (const fileName& sub : readDir(dir, fileName::DIRECTORY))
+    {
+        scalar value;
+        if (readScalar(sub, value) && isFile(dir/sub/file))
+        {
+            times.append(instant(value, sub));
+        }
+    }
+    Foam::sort(times);
+
+    OFstream os(dir/file + ".series");
+    os  << "{\n  \"file-series-version\" : \"1.0\",\n  \"files\" : [\n";
+    forAll(times, i)
+    {
+        os  << "    { \"name\" : \"" << times[i].name().c_str() << '/'
+            << file.c_str() << "\", \"time\" : " << times[i].value() << " }"
+            << (i + 1 < times.size() ? "," : "") << nl;
+    }
+    os  << "  ]\n}\n";
 }
 
 

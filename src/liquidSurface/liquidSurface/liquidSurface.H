@@ -160,6 +160,22 @@ public:
 
         //- Print what the last update did
         void report(Ostream& os) const;
+
+        //- Append the particles of the mesh's current time, read from
+        //  <time>/lagrangian/<cloudName> (positions and the scalar field
+        //  volume [m^3]); no cloud on disk: none.  FatalError if the cloud
+        //  has positions but no matching volume field.
+        void readParticles
+        (
+            DynamicList<point>& positions,
+            DynamicList<label>& cells,
+            scalarField& volumes
+        ) const;
+
+        //- Write <dir>/hybridSurface.<ext>.series listing every time
+        //  folder of dir that holds hybridSurface.<ext>, in time order
+        //  (ParaView's file series, JSON); earlier runs' times stay listed
+        static void writeSeries(const fileName& dir, const word& ext);
 };
 
 

@@ -14,10 +14,8 @@ License
 #include "hybridSurfaceFunctionObject.H"
 #include "addToRunTimeSelectionTable.H"
 #include "volFields.H"
-#include "passiveParticleCloud.H"
-#include "IOField.H"
-#include "OFstream.H"
 #include "instant.H"
+#include "cloud.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -58,39 +56,7 @@ void Foam::functionObjects::hybridSurfaceFunctionObject::readParticles
     const fileName cloudDir =
         time_.timePath()/cloud::prefix/cloudName;
 
-    if (isFile(cloudDir/"positions"))
-    {
-        // Same name as the solver's cloud: it reads the same folder and
-        // does not register (the solver's stays the one in the registry)
-        passiveParticleCloud particles(mesh_, cloudName, false);
-
-        IOobject volumeIO
-        (
-            particles.fieldIOobject("volume", IOobject::MUST_READ)
-        );
-        if (!volumeIO.typeHeaderOk<IOField<scalar>>(true))
-        {
-            FatalErrorInFunction
-                << "Cloud '" << cloudName << "' has positions but no scalar"
-                << " field 'volume' (m^3) in " << cloudDir
-                << exit(FatalError);
-        }
-        IOField<scalar> volume(volumeIO);
-        if (volume.size() != particles.size())
-        {
-            FatalErrorInFunction
-                << "Cloud '" << cloudName << "' has " << particles.size()
-                << " positions but " << volume.size() << " volumes in "
-                << cloudDir << exit(FatalError);
-        }
-
-        for (const passiveParticle& p : particles)
-        {
-            positions.append(p.position());
-            cells.append(p.cell());
-        }
-        volumes = volume;
-    }
+    surface_->readParticles(positions, cells, volumes);
 
     if (registered && registered->nParcels() != positions.size())
     {
@@ -102,36 +68,6 @@ void Foam::functionObjects::hybridSurfaceFunctionObject::readParticles
             << time_.timeName() << " (use writeControl writeTime and keep"
             << " the cloud written)" << exit(FatalError);
     }
-}
-
-
-void Foam::functionObjects::hybridSurfaceFunctionObject::writeSeries
-(
-    const word& ext
-) const
-{
-    const word file = "hybridSurface." + ext;
-
-    DynamicList<instant> times;
-    for (const fileName& sub : readDir(outputDir_, fileName::DIRECTORY))
-    {
-        scalar value;
-        if (readScalar(sub, value) && isFile(outputDir_/sub/file))
-        {
-            times.append(instant(value, sub));
-        }
-    }
-    Foam::sort(times);
-
-    OFstream os(outputDir_/file + ".series");
-    os  << "{\n  \"file-series-version\" : \"1.0\",\n  \"files\" : [\n";
-    forAll(times, i)
-    {
-        os  << "    { \"name\" : \"" << times[i].name().c_str() << '/'
-            << file.c_str() << "\", \"time\" : " << times[i].value() << " }"
-            << (i + 1 < times.size() ? "," : "") << nl;
-    }
-    os  << "  ]\n}\n";
 }
 
 
@@ -225,8 +161,8 @@ bool Foam::functionObjects::hybridSurfaceFunctionObject::write()
     surface.surface().write(vtp, instant(time_.value(), timeName));
     surface.surface().writeVtu(vtu);
 
-    writeSeries("vtp");
-    writeSeries("vtu");
+    liquidSurface::writeSeries(outputDir_, "vtp");
+    liquidSurface::writeSeries(outputDir_, "vtu");
 
     if (writeLattice_)
     {

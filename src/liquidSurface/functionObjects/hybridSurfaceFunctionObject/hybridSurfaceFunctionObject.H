@@ -132,10 +132,6 @@ class hybridSurfaceFunctionObject
             scalarField& volumes
         ) const;
 
-        //- Write <outputDir>/hybridSurface.<ext>.series listing every time
-        //  folder that holds hybridSurface.<ext>, in time order
-        void writeSeries(const word& ext) const;
-
         //- No copy construct
         hybridSurfaceFunctionObject
         (
