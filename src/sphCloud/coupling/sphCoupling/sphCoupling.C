@@ -202,6 +202,12 @@ Foam::label Foam::sphCoupling::advanceParallel
     UList<scalar>& rho
 )
 {
+    // No particles anywhere: no exchange at all
+    if (!returnReduce(x.size(), sumOp<label>()))
+    {
+        return 0;
+    }
+
     // One stable sub-step for all processors, from their own particles
     scalar dtStable = GREAT;
     if (x.size())
