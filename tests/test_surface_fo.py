@@ -232,7 +232,7 @@ def png_size(path):
 def frames(splash, tmp_path_factory):
     """Frames of the splash: surfaces of the utility, particles converted
     by foamToVTK -ascii (--convert)."""
-    pytest.importorskip("matplotlib")
+    import matplotlib  # noqa: F401  (etc/setup installs it)
     case, _, _ = splash
     output = tmp_path_factory.mktemp("frames")
     result = run(
@@ -275,7 +275,7 @@ def test_render_frames(frames):
 
 def test_render_bad_size(splash):
     """A size that is not WIDTHxHEIGHT: a usage error naming it."""
-    pytest.importorskip("matplotlib")
+    import matplotlib  # noqa: F401  (etc/setup installs it)
     case, _, _ = splash
     result = run([sys.executable, RENDER, case, "--size", "big"],
                  cwd=case, check=False, log="log.hybridRender.bad")
