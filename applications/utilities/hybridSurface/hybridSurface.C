@@ -174,24 +174,12 @@ int main(int argc, char *argv[])
         surface.update(alpha, positions, cells, volumes);
         surface.report(Info);
 
-        const word timeName = runTime.timeName();
-        mkDir(outputDir/timeName);
-        const fileName vtp = outputDir/timeName/"hybridSurface.vtp";
-        const fileName vtu = outputDir/timeName/"hybridSurface.vtu";
-
-        surface.surface().write(vtp, instant(t.value(), timeName));
-        surface.surface().writeVtu(vtu);
-
-        liquidSurface::writeSeries(outputDir, "vtp");
-        liquidSurface::writeSeries(outputDir, "vtu");
-
-        if (writeLattice)
-        {
-            const fileName latticeFile =
-                outputDir/timeName/"hybridSurfaceLattice.vtu";
-            surface.lattice().writeVtu(latticeFile, surface.fraction());
-            Info<< "    wrote " << latticeFile << nl;
-        }
+        const fileName vtp = surface.write
+        (
+            outputDir,
+            instant(t.value(), runTime.timeName()),
+            writeLattice
+        );
 
         Info<< "    wrote " << vtp << nl << endl;
     }

@@ -192,6 +192,35 @@ void Foam::liquidSurface::readParticles
 }
 
 
+Foam::fileName Foam::liquidSurface::write
+(
+    const fileName& dir,
+    const instant& t,
+    const bool writeLattice
+) const
+{
+    mkDir(dir/t.name());
+    const fileName vtp = dir/t.name()/"hybridSurface.vtp";
+
+    surface().write(vtp, t);
+    surface().writeVtu(dir/t.name()/"hybridSurface.vtu");
+
+    writeSeries(dir, "vtp");
+    writeSeries(dir, "vtu");
+
+    if (writeLattice)
+    {
+        lattice().writeVtu
+        (
+            dir/t.name()/"hybridSurfaceLattice.vtu",
+            fraction()
+        );
+    }
+
+    return vtp;
+}
+
+
 void Foam::liquidSurface::writeSeries(const fileName& dir, const word& ext)
 {
     const word file = "hybridSurface." + ext;

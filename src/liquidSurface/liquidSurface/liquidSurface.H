@@ -172,6 +172,17 @@ public:
             scalarField& volumes
         ) const;
 
+        //- Write the surface of the last update to
+        //  <dir>/<time>/hybridSurface.{vtp,vtu} (and the lattice as
+        //  hybridSurfaceLattice.vtu), and the series files of dir;
+        //  returns the .vtp written
+        fileName write
+        (
+            const fileName& dir,
+            const instant& t,
+            const bool writeLattice
+        ) const;
+
         //- Write <dir>/hybridSurface.<ext>.series listing every time
         //  folder of dir that holds hybridSurface.<ext>, in time order
         //  (ParaView's file series, JSON); earlier runs' times stay listed

@@ -153,24 +153,12 @@ bool Foam::functionObjects::hybridSurfaceFunctionObject::write()
         surface.report(Info);
     }
 
-    const word timeName = time_.timeName();
-    mkDir(outputDir_/timeName);
-    const fileName vtp = outputDir_/timeName/"hybridSurface.vtp";
-    const fileName vtu = outputDir_/timeName/"hybridSurface.vtu";
-
-    surface.surface().write(vtp, instant(time_.value(), timeName));
-    surface.surface().writeVtu(vtu);
-
-    liquidSurface::writeSeries(outputDir_, "vtp");
-    liquidSurface::writeSeries(outputDir_, "vtu");
-
-    if (writeLattice_)
-    {
-        const fileName latticeFile =
-            outputDir_/timeName/"hybridSurfaceLattice.vtu";
-        surface.lattice().writeVtu(latticeFile, surface.fraction());
-        Log << "    wrote " << latticeFile << nl;
-    }
+    const fileName vtp = surface.write
+    (
+        outputDir_,
+        instant(time_.value(), time_.timeName()),
+        writeLattice_
+    );
 
     Log << "    wrote " << vtp << nl << endl;
 
