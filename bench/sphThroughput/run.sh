@@ -14,7 +14,7 @@ cd "${0%/*}" || exit 1
 wmake -j2 libso ../../src/sphCloud > log.wmake 2>&1 || { cat log.wmake; exit 1; }
 wmake . >> log.wmake 2>&1 || { cat log.wmake; exit 1; }
 
-for spec in "10000 200" "100000 40" "1000000 10"
+for spec in "10000 40" "100000 40" "1000000 40"
 do
     read -r nParticles nSteps <<< "$spec"
     taskset -c 0 sphThroughput -n "$nParticles" -steps "$nSteps" 2>&1 \
