@@ -9,6 +9,7 @@ ledger's inflow is compared with that area times 1.8 m/s.  The full-length
 run is not tested here."""
 
 import base64
+import json
 import re
 import shutil
 import xml.etree.ElementTree as ET
@@ -219,6 +220,31 @@ def test_vtk_output(jet):
     assert len(points) == n > 0
     assert np.all(points >= -1e-6)
     assert np.all(points <= np.array(SIZE) + 1e-6)
+
+
+def test_surfaces_and_pictures(jet):
+    """The Allrun makes one closed liquid surface per written time from the
+    grid and the particles (hybridSurface), listed in a series file, and a
+    picture of each (bin/hybridRender)."""
+    out = jet / "postProcessing" / "hybridSurface"
+    times = sorted(float(d.name) for d in out.iterdir() if d.is_dir())
+    assert times == pytest.approx([0.2, 0.4, 0.6, 0.8])
+    series = json.loads((out / "hybridSurface.vtu.series").read_text())
+    assert [f["time"] for f in series["files"]] == pytest.approx(times)
+    mesh = meshio.read(out / "0.8" / "hybridSurface.vtu")
+    triangles = np.concatenate(
+        [b.data for b in mesh.cells if b.type == "triangle"]
+    )
+    assert len(triangles) > 1000
+    # closed: every edge is shared by exactly two triangles
+    edges = np.sort(np.concatenate(
+        [triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]]
+    ), axis=1)
+    _, counts = np.unique(edges, axis=0, return_counts=True)
+    assert np.all(counts == 2)
+    frames = sorted((jet / "frames").glob("frame_*.png"))
+    assert len(frames) == len(times)
+    assert all(f.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for f in frames)
 
 
 def test_parallel_short_run(tmp_path):
