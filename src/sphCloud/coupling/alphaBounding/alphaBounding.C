@@ -21,13 +21,26 @@ bool Foam::alphaBounding::fillFromNeighbours
     const scalar need = -alpha[celli]*V[celli];
 
     scalar available = 0;
+    scalar nbrVolume = 0;
     for (const label j : nbrs)
     {
         available += max(alpha[j], scalar(0))*V[j];
+        nbrVolume += V[j];
     }
     if (!(available > 0))
     {
-        return false;
+        // In bulk gas no neighbour holds liquid: pass the deficit on to all
+        // of them alike, for the next pass to carry it further out
+        if (!(nbrVolume > 0))
+        {
+            return false;
+        }
+        for (const label j : nbrs)
+        {
+            alpha[j] -= need/nbrVolume;
+        }
+        alpha[celli] = 0;
+        return true;
     }
 
     // Each neighbour gives the same fraction of what it holds
@@ -58,13 +71,26 @@ bool Foam::alphaBounding::spillToNeighbours
     const scalar excess = (alpha[celli] - 1)*V[celli];
 
     scalar room = 0;
+    scalar nbrVolume = 0;
     for (const label j : nbrs)
     {
         room += max(1 - alpha[j], scalar(0))*V[j];
+        nbrVolume += V[j];
     }
     if (!(room > 0))
     {
-        return false;
+        // In bulk liquid no neighbour has room: pass the excess on to all
+        // of them alike, for the next pass to carry it further out
+        if (!(nbrVolume > 0))
+        {
+            return false;
+        }
+        for (const label j : nbrs)
+        {
+            alpha[j] += excess/nbrVolume;
+        }
+        alpha[celli] = 1;
+        return true;
     }
 
     // Each neighbour takes the same fraction of its room

@@ -10,8 +10,12 @@ Description
     leaves in alpha: a cell below 0 takes the missing volume from its face
     neighbours in proportion to the liquid they hold, a cell above 1 gives
     the excess to its face neighbours in proportion to the room they have,
-    never taking a neighbour below 0 or above 1.  The total liquid volume is
-    unchanged to round-off, so the volume ledger stays closed.
+    never taking a neighbour below 0 or above 1.  Where no neighbour can
+    take part (an overshoot inside bulk liquid, an undershoot inside bulk
+    gas), the cell passes its excess or deficit on to all its neighbours
+    alike, and the next pass carries it further out until it meets room.
+    The total liquid volume is unchanged to round-off, so the volume ledger
+    stays closed.
 
     MULES keeps alpha in [0, 1] only approximately; in splashes, where
     seeding empties part of a surface cell at once, and at Courant numbers
@@ -27,7 +31,7 @@ Description
 
 Usage
     \verbatim
-    alphaBounding bounding(mesh, 3);
+    alphaBounding bounding(mesh, 10);
     const label n = bounding.correct(alpha1);
     \endverbatim
 
@@ -75,7 +79,7 @@ public:
     // Constructors
 
         //- Construct for a mesh with a number of passes
-        alphaBounding(const fvMesh& mesh, const label nPasses = 3);
+        alphaBounding(const fvMesh& mesh, const label nPasses = 10);
 
 
     // Member Functions
