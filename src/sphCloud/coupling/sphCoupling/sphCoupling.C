@@ -208,18 +208,14 @@ Foam::label Foam::sphCoupling::advanceParallel
         return 0;
     }
 
-    // One stable sub-step for all processors, from their own particles
+    // One stable sub-step for all processors, from their own particles;
+    // the halo of the start state also serves the first sub-step
+    sphBoundaryParticles halo(exchangeHalo(x, u, mass, rho));
+
     scalar dtStable = GREAT;
     if (x.size())
     {
-        dtStable = dynamics_->stableDeltaT
-        (
-            x, u, mass, rho, exchangeHalo(x, u, mass, rho)
-        );
-    }
-    else
-    {
-        exchangeHalo(x, u, mass, rho);
+        dtStable = dynamics_->stableDeltaT(x, u, mass, rho, halo);
     }
     reduce(dtStable, minOp<scalar>());
 
@@ -233,7 +229,10 @@ Foam::label Foam::sphCoupling::advanceParallel
 
     for (label sub = 0; sub < nSub; ++sub)
     {
-        sphBoundaryParticles halo(exchangeHalo(x, u, mass, rho));
+        if (sub)
+        {
+            halo = exchangeHalo(x, u, mass, rho);
+        }
 
         if (x.size())
         {
