@@ -47,6 +47,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "unitChecks.H"
 #include "sphCloud.H"
 #include "absorptionModel.H"
 #include "alphaThreshold.H"
@@ -58,16 +59,7 @@ using namespace Foam;
 namespace
 {
 
-label nFailed = 0;
-
-void check(const bool ok, const string& what)
-{
-    if (!returnReduce(ok, andOp<bool>()))
-    {
-        ++nFailed;
-        Info<< "FAILED: " << what.c_str() << endl;
-    }
-}
+unitChecks check;
 
 
 void addParticle
@@ -536,13 +528,7 @@ int main(int argc, char *argv[])
         check(n5 == 1 && mMax == 0, "returnMomentum false");
     }
 
-    if (nFailed)
-    {
-        FatalErrorInFunction
-            << nFailed << " check(s) failed" << exit(FatalError);
-    }
-
-    Info<< "All checks passed\nEnd\n" << endl;
+    check.finish();
 
     return 0;
 }

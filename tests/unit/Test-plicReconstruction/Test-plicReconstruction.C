@@ -47,6 +47,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "unitChecks.H"
 #include "plicReconstruction.H"
 
 using namespace Foam;
@@ -56,16 +57,7 @@ using namespace Foam;
 namespace
 {
 
-label nFailed = 0;
-
-void check(const bool ok, const string& what)
-{
-    if (!ok)
-    {
-        ++nFailed;
-        Info<< "FAILED: " << what.c_str() << endl;
-    }
-}
+unitChecks check;
 
 
 //- Generalised winding number of the cell's boundary, triangulated with the
@@ -434,13 +426,7 @@ int main(int argc, char *argv[])
     check(nDiffer == 0, "same seed gives the same points in any order");
     check(nSameOtherTime == 0, "another time index gives other points");
 
-    if (nFailed)
-    {
-        FatalErrorInFunction
-            << nFailed << " check(s) failed" << exit(FatalError);
-    }
-
-    Info<< "\nAll checks passed\nEnd\n" << endl;
+    check.finish();
 
     return 0;
 }

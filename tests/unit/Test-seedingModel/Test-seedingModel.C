@@ -48,6 +48,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "unitChecks.H"
 #include "IOmanip.H"
 #include "sphCloud.H"
 #include "seedingModel.H"
@@ -61,16 +62,7 @@ using namespace Foam;
 namespace
 {
 
-label nFailed = 0;
-
-void check(const bool ok, const string& what)
-{
-    if (!returnReduce(ok, andOp<bool>()))
-    {
-        ++nFailed;
-        Info<< "FAILED: " << what.c_str() << endl;
-    }
-}
+unitChecks check;
 
 } // End anonymous namespace
 
@@ -286,13 +278,7 @@ int main(int argc, char *argv[])
         check(p0.empty() && gMax(dV0) == 0, "none seeds nothing");
     }
 
-    if (nFailed)
-    {
-        FatalErrorInFunction
-            << nFailed << " check(s) failed" << exit(FatalError);
-    }
-
-    Info<< "\nAll checks passed\nEnd\n" << endl;
+    check.finish();
 
     return 0;
 }

@@ -40,6 +40,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "unitChecks.H"
 #include "sphCloud.H"
 #include "globalIndex.H"
 #include "OSspecific.H"
@@ -54,16 +55,7 @@ using namespace Foam;
 namespace
 {
 
-label nFailed = 0;
-
-void check(const bool ok, const string& what)
-{
-    if (!returnReduce(ok, andOp<bool>()))
-    {
-        ++nFailed;
-        Info<< "FAILED: " << what.c_str() << endl;
-    }
-}
+unitChecks check;
 
 
 // Known fields of the particle from cell gc
@@ -334,13 +326,7 @@ int main(int argc, char *argv[])
         );
     }
 
-    if (nFailed)
-    {
-        FatalErrorInFunction
-            << nFailed << " check(s) failed" << exit(FatalError);
-    }
-
-    Info<< "\nAll checks passed\nEnd\n" << endl;
+    check.finish();
 
     return 0;
 }
