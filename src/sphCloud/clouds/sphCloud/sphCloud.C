@@ -82,6 +82,34 @@ void Foam::sphCloud::readProperties()
 }
 
 
+Foam::IOobject Foam::sphCloud::outflowIO() const
+{
+    return IOobject
+    (
+        "outflow",
+        time().timeName(),
+        "uniform"/cloud::prefix/name(),
+        db(),
+        IOobject::READ_IF_PRESENT,
+        IOobject::NO_WRITE,
+        false
+    );
+}
+
+
+void Foam::sphCloud::readOutflow()
+{
+    IOobject io(outflowIO());
+
+    if (io.typeHeaderOk<IOdictionary>(true))
+    {
+        const IOdictionary dict(io);
+        outflowVolume_ = dict.get<scalar>("volume");
+        nOutflow_ = dict.get<label>("particles");
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::sphCloud::sphCloud
@@ -108,6 +136,7 @@ Foam::sphCloud::sphCloud
     if (readFields)
     {
         sphParcel::readFields(*this);
+        readOutflow();
     }
 }
 
@@ -236,6 +265,24 @@ Foam::scalar Foam::sphCloud::moveParticles
     nOutflow_ += nOut;
 
     return vOut;
+}
+
+
+void Foam::sphCloud::writeFields() const
+{
+    Cloud<sphParcel>::writeFields();
+
+    // Totals over all processors: every processor writes the same values
+    IOdictionary dict(outflowIO());
+    dict.add("volume", outflowVolume_);
+    dict.add("particles", nOutflow_);
+    dict.regIOobject::writeObject
+    (
+        IOstream::ASCII,
+        IOstream::currentVersion,
+        time().writeCompression(),
+        true
+    );
 }
 
 

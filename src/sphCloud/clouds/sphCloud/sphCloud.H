@@ -25,7 +25,9 @@ Description
     mesh by their velocity with OpenFOAM's Cloud::move (processor transfer
     included), and keeps the parallel-reduced bookkeeping the solver needs
     for volume conservation: number of particles, total particle volume and
-    the cumulative volume that left through open patches.  The SPH dynamics
+    the cumulative volume that left through open patches (written with the
+    particles to \<time\>/uniform/lagrangian/\<name\>/outflow, so that a
+    restart continues it).  The SPH dynamics
     (kernels, neighbour search, forces) live in other classes that act on
     the particles between moves.
 
@@ -153,6 +155,13 @@ class sphCloud
 
         //- Read and check the entries
         void readProperties();
+
+        //- The outflow totals \<time\>/uniform/lagrangian/\<name\>/outflow
+        //  at the current time (not registered)
+        IOobject outflowIO() const;
+
+        //- Read the outflow totals of the current time, if written
+        void readOutflow();
 
 
 public:
@@ -292,6 +301,13 @@ public:
 
             //- Print a one-line summary
             void info() const;
+
+
+        // Write
+
+            //- Write the particle fields and the outflow totals (so that a
+            //  restart continues them)
+            virtual void writeFields() const;
 };
 
 
