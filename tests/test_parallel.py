@@ -395,17 +395,30 @@ def write_clump(case, time, centre, n, spacing, speed, volume):
     return len(pts)
 
 
-def test_sph_forces_across_processors(tmp_path):
+# Clump centres: on the x = 0.1 m split of 2 processors, and on the corner
+# where the 4 processors of the (2 2 1) split meet
+CLUMP_CENTRES = {2: (0.1, 0.15), 4: (0.1, 0.1)}
+
+
+@pytest.mark.parametrize("n", [2, 4])
+def test_sph_forces_across_processors(tmp_path, n):
     """SPH neighbours cross processor boundaries: a clump of 100 particles
-    squeezed towards the x = 0.1 m split from both sides (so that pressure
-    and viscous forces act across it) moves over 10 grid steps of SPH only
-    (no seeding, no absorption, no liquid) on two processors as it does in
-    the serial run.  Not to round-off: each sub-step sees the other
-    processor's particles as they were at its start, while the serial run
-    evaluates the rates at the predicted positions.  Measured: 2.5 mm of
-    motion, serial and parallel 1e-7 m apart with the halo exchange, 4e-5 m
-    apart without it (the particles on each side then miss the other
-    side's)."""
+    squeezed towards a processor split from both sides (on 4 processors,
+    towards the corner where all four meet), so that pressure and viscous
+    forces act across it, moves over 10 grid steps of SPH only (no seeding,
+    no absorption, no liquid) on n processors as it does in the serial run,
+    to round-off.  Each evaluation of the rates (the start state, then every
+    sub-step's predicted state) sees the other processors' particles in the
+    same state, so every pair term is the serial one bit for bit; what is
+    left is the order in which each particle's pair terms are summed (and
+    the tracking through processor faces).  Measured: 2.5 mm of motion,
+    serial and parallel 5.6e-17 m apart on 2 processors and 4.2e-17 m on
+    4 (4 and 3 units in the last place of x = 0.1 m); with the halo taken
+    at the start of each
+    sub-step (the earlier scheme) 1e-7 m, and 4e-5 m without any halo.
+    Bound: 1e-12 of the motion."""
+    method, split = DECOMPOSITIONS[n]
+    centre = CLUMP_CENTRES[n]
     cases = {}
     for name in ("serial", "parallel"):
         case = prepare(tmp_path / name)
@@ -421,16 +434,16 @@ def test_sph_forces_across_processors(tmp_path):
         control["endTime"] = 0.005
         control["writeControl"] = "timeStep"
         control["writeInterval"] = 10
-        n = write_clump(case, 0, (0.1, 0.15), 10, 0.002, 0.5, 1.5e-8)
+        count = write_clump(case, 0, centre, 10, 0.002, 0.5, 1.5e-8)
         cases[name] = case
 
     run(["hybridInterFoam"], cases["serial"])
     par = cases["parallel"]
-    write_decompose_dict(par, 2, "simple", (2, 1, 1))
+    write_decompose_dict(par, n, method, split)
     run(["decomposePar"], par)
     # decomposePar writes barycentric 'coordinates' but copies the
     # hand-written uniform properties that name 'positions'
-    for k in (0, 1):
+    for k in range(n):
         props = par / f"processor{k}" / "0" / "uniform" / "lagrangian" / \
             "sphCloud" / "cloudProperties"
         props.parent.mkdir(parents=True, exist_ok=True)
@@ -439,25 +452,32 @@ def test_sph_forces_across_processors(tmp_path):
             "    class dictionary;\n    object cloudProperties;\n}\n\n"
             "geometry coordinates;\n")
     counts = [len(cloud_field(par / f"processor{k}" / "0" / "lagrangian"
-                              / "sphCloud", "originId")) for k in (0, 1)]
-    assert min(counts) > 0 and sum(counts) == n, counts
-    rc, out = mpirun(["hybridInterFoam"], par, 2, "log.hybridInterFoam")
+                              / "sphCloud", "originId")) for k in range(n)]
+    assert min(counts) > 0 and sum(counts) == count, counts
+    rc, out = mpirun(["hybridInterFoam"], par, n, "log.hybridInterFoam")
     assert rc == 0, out[-3000:]
     run(["reconstructPar", "-latestTime"], par)
 
+    halo = re.search(r"SPH halo exchange \(in SPH\): (\S+) s in (\d+) "
+                     r"exchanges, (\d+) particles sent", out)
+    assert halo, "no halo report"
+    assert int(halo.group(3)) > 0, "no particle was sent to another side"
+
     a = cloud_points(cases["serial"], 0.005)
     b = cloud_points(par, 0.005)
-    assert len(a) == len(b) == n
+    assert len(a) == len(b) == count
     # the clump is squeezed: it moved, and densities rose (forces acted)
     start = {k + 1: p for k, p in enumerate(
-        (0.1 + (i - 4.5) * 0.002, 0.15 + (j - 4.5) * 0.002)
+        (centre[0] + (i - 4.5) * 0.002, centre[1] + (j - 4.5) * 0.002)
         for i in range(10) for j in range(10))}
     moved = max(float(np.hypot(*(a[k][0][:2] - start[k]))) for k in a)
     diff = max(float(np.abs(a[k][0] - b[k][0]).max()) for k in a)
-    print(f"{n} particles, moved up to {moved:.3g} m; largest difference "
-          f"between serial and 2 processors {diff:.3g} m")
+    print(f"{count} particles on {n} processors, moved up to {moved:.3g} m; "
+          f"largest difference from serial {diff:.3g} m "
+          f"({diff / moved:.3g} of the motion); halo: {halo.group(2)} "
+          f"exchanges, {halo.group(3)} particles sent")
     assert moved > 1e-3
-    assert diff < 1e-6
+    assert diff <= 1e-12 * moved
 
 
 def test_failing_rank_ends_the_run(tmp_path):

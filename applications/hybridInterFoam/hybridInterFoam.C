@@ -201,6 +201,11 @@ int main(int argc, char *argv[])
     ledger.report();
     timers.report();
 
+    if (sphPtr.valid())
+    {
+        sphPtr->report();
+    }
+
     Info<< "End\n" << endl;
 
     return 0;

@@ -5,6 +5,7 @@
 
 #include "sphCoupling.H"
 #include "PstreamReduceOps.H"
+#include "clockValue.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -30,7 +31,9 @@ Foam::sphCoupling::sphCoupling
     dynamics_(),
     bounding_(),
     solutionD_(alpha.mesh().solutionD()),
-    procBounds_(),
+    halo_(),
+    moveSeconds_(0),
+    sphSeconds_(0),
     nSeeded_(0),
     nAbsorbed_(0),
     nSubSteps_(0),
@@ -64,10 +67,13 @@ Foam::sphCoupling::sphCoupling
 
     if (Pstream::parRun())
     {
-        procBounds_.setSize(Pstream::nProcs());
-        procBounds_[Pstream::myProcNo()] = boundBox(mesh_.points(), false);
-        Pstream::gatherList(procBounds_);
-        Pstream::scatterList(procBounds_);
+        halo_.reset
+        (
+            new sphProcessorHalo
+            (
+                dynamics_->kernel().supportRadius(dynamics_->h())
+            )
+        );
     }
 
     if (mag(cloud_.rho0() - rhoLiquid_) > 1e-6*rhoLiquid_)
@@ -117,82 +123,6 @@ void Foam::sphCoupling::setTrackVelocities
 }
 
 
-Foam::sphBoundaryParticles Foam::sphCoupling::exchangeHalo
-(
-    const UList<point>& x,
-    const UList<vector>& u,
-    const UList<scalar>& mass,
-    const UList<scalar>& rho
-) const
-{
-    const scalar reach =
-        1.5*dynamics_->kernel().supportRadius(dynamics_->h());
-    const scalar reach2 = sqr(reach);
-
-    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
-
-    forAll(procBounds_, proci)
-    {
-        if (proci == Pstream::myProcNo())
-        {
-            continue;
-        }
-
-        const boundBox& bb = procBounds_[proci];
-
-        DynamicList<point> hx;
-        DynamicList<vector> hu;
-        DynamicList<scalar> hm;
-        DynamicList<scalar> hrho;
-
-        forAll(x, i)
-        {
-            if (magSqr(x[i] - bb.nearest(x[i])) < reach2)
-            {
-                hx.append(x[i]);
-                hu.append(u[i]);
-                hm.append(mass[i]);
-                hrho.append(rho[i]);
-            }
-        }
-
-        UOPstream os(proci, pBufs);
-        os  << hx << hu << hm << hrho;
-    }
-
-    pBufs.finishedSends();
-
-    DynamicList<point> allX;
-    DynamicList<vector> allU;
-    DynamicList<scalar> allM;
-    DynamicList<scalar> allRho;
-
-    forAll(procBounds_, proci)
-    {
-        if (proci == Pstream::myProcNo())
-        {
-            continue;
-        }
-
-        UIPstream is(proci, pBufs);
-        pointField hx(is);
-        vectorField hu(is);
-        scalarField hm(is);
-        scalarField hrho(is);
-
-        allX.append(hx);
-        allU.append(hu);
-        allM.append(hm);
-        allRho.append(hrho);
-    }
-
-    sphBoundaryParticles halo(allX, allU, allM, rhoLiquid_);
-    halo.rho() = allRho;
-
-    return halo;
-}
-
-
 Foam::label Foam::sphCoupling::advanceParallel
 (
     const scalar deltaT,
@@ -208,45 +138,15 @@ Foam::label Foam::sphCoupling::advanceParallel
         return 0;
     }
 
-    // One stable sub-step for all processors, from their own particles;
-    // the halo of the start state also serves the first sub-step
-    sphBoundaryParticles halo(exchangeHalo(x, u, mass, rho));
-
-    scalar dtStable = GREAT;
-    if (x.size())
-    {
-        dtStable = dynamics_->stableDeltaT(x, u, mass, rho, halo);
-    }
-    reduce(dtStable, minOp<scalar>());
-
-    if (dtStable >= GREAT)
-    {
-        return 0;
-    }
-
-    const label nSub = max(label(1), label(std::ceil(deltaT/dtStable)));
-    const scalar dt = deltaT/nSub;
-
-    for (label sub = 0; sub < nSub; ++sub)
-    {
-        if (sub)
-        {
-            halo = exchangeHalo(x, u, mass, rho);
-        }
-
-        if (x.size())
-        {
-            dynamics_->advance(dt, x, u, mass, rho, halo);
-        }
-    }
-
-    return nSub;
+    return dynamics_->advance(deltaT, x, u, mass, rho, halo_());
 }
 
 
 void Foam::sphCoupling::advanceParticles(const scalar deltaT)
 {
     const label n = cloud_.size();
+
+    const clockValue sphStart(true);
 
     if (n || Pstream::parRun())
     {
@@ -281,8 +181,12 @@ void Foam::sphCoupling::advanceParticles(const scalar deltaT)
 
     nSubSteps_ = returnReduce(nSubSteps_, maxOp<label>());
 
+    sphSeconds_ += sphStart.elapsed();
+
     // Collective: processor transfers and the outflow sum
+    const clockValue moveStart(true);
     stepOutflow_ = cloud_.moveParticles(deltaT, true);
+    moveSeconds_ += moveStart.elapsed();
 }
 
 
@@ -404,6 +308,35 @@ void Foam::sphCoupling::info() const
         << "  SPH sub-steps = " << nSubSteps_
         << "  volume = " << cloud_.totalVolume()
         << "  outflow = " << stepOutflow_ << endl;
+}
+
+
+void Foam::sphCoupling::report() const
+{
+    if (!cloud_.active())
+    {
+        return;
+    }
+
+    const scalar sph = returnReduce(sphSeconds_, maxOp<scalar>());
+    const scalar move = returnReduce(moveSeconds_, maxOp<scalar>());
+
+    Info<< "Cloud " << cloud_.name() << " (wall clock, slowest processor):"
+        << nl
+        << "    SPH: " << sph << " s" << nl;
+
+    if (halo_.valid())
+    {
+        const scalar halo = returnReduce(halo_->seconds(), maxOp<scalar>());
+        const label sent = returnReduce(halo_->nSent(), sumOp<label>());
+
+        Info<< "    SPH halo exchange (in SPH): " << halo << " s in "
+            << halo_->nExchanges() << " exchanges, " << sent
+            << " particles sent" << nl;
+    }
+
+    Info<< "    tracking and processor transfer: " << move << " s" << nl
+        << endl;
 }
 
 

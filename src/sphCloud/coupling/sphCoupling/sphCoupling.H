@@ -30,13 +30,15 @@ Description
     In 2D cases (one cell across, empty patches) SPH acts in the plane of
     the mesh: the displacement normal to it is zero.
 
-    In parallel, each SPH sub-step sees the particles of the other
-    processors that lie within 1.5 kernel supports of its own domain's
-    bounding box, exchanged through Pstream (PstreamBuffers) before the
-    sub-step, as fixed neighbours with their current velocity and density;
-    the sub-step is the smallest stable one of all processors, so every
-    processor takes the same number.  Particles move to their new processor
-    when they are tracked at the end of the grid step (Cloud::move).
+    In parallel, every evaluation of the SPH rates (the start state, then
+    each sub-step's predicted state) sees the other processors' particles
+    within a kernel support of its own, in the same state (sphProcessorHalo,
+    over Pstream); the sub-step is the smallest stable one of all
+    processors, so every processor takes the same number, and the forces
+    are the serial ones up to the order of the pair sums.  Particles move to
+    their new processor when they are tracked at the end of the grid step
+    (Cloud::move).  The wall-clock time of the halo exchanges and of
+    tracking and transfer is printed at the end of the run (report).
 
 Usage
     constant/sphCloudProperties (see sphCloud, seedingModel):
@@ -76,6 +78,7 @@ SourceFiles
 #include "absorptionModel.H"
 #include "sphMorrisDynamics.H"
 #include "alphaBounding.H"
+#include "sphProcessorHalo.H"
 #include "volFields.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -127,8 +130,14 @@ class sphCoupling
         //- Directions SPH moves in (the mesh's solution directions)
         Vector<label> solutionD_;
 
-        //- In parallel: each processor's bounding box (for the halo)
-        List<boundBox> procBounds_;
+        //- In parallel: the SPH halo over the processors
+        autoPtr<sphProcessorHalo> halo_;
+
+        //- Wall-clock seconds in tracking and processor transfer
+        scalar moveSeconds_;
+
+        //- Wall-clock seconds in SPH (the halo exchanges included)
+        scalar sphSeconds_;
 
         // Statistics of the last step (all processors)
 
@@ -144,9 +153,9 @@ class sphCoupling
         void advanceParticles(const scalar deltaT);
 
         //- In parallel, advance the SPH state by deltaT in sub-steps of a
-        //- global stable size, each with the other processors' particles
-        //- within reach as fixed neighbours (the halo); returns the number
-        //- of sub-steps
+        //- global stable size, each evaluation of the rates with the other
+        //- processors' particles within reach in the same state (the
+        //- halo); returns the number of sub-steps
         label advanceParallel
         (
             const scalar deltaT,
@@ -166,16 +175,6 @@ class sphCoupling
             const UList<vector>& u,
             const UList<scalar>& rho
         );
-
-        //- The other processors' particles within reach of this one's
-        //- domain: fixed neighbours for one SPH sub-step (collective)
-        sphBoundaryParticles exchangeHalo
-        (
-            const UList<point>& x,
-            const UList<vector>& u,
-            const UList<scalar>& mass,
-            const UList<scalar>& rho
-        ) const;
 
         //- Return particles that fell back into liquid to alpha, and
         //- their momentum to U
@@ -246,6 +245,10 @@ public:
 
         //- One line of the step's figures to Info
         void info() const;
+
+        //- At the end of the run: the wall-clock time in SPH, in its halo
+        //  exchanges and in tracking and transfer (the slowest processor)
+        void report() const;
 };
 
 

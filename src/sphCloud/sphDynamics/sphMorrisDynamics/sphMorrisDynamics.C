@@ -121,7 +121,8 @@ void Foam::sphMorrisDynamics::load
     const UList<vector>& U,
     const UList<scalar>& mass,
     const UList<scalar>& rho,
-    const sphBoundaryParticles& boundary
+    const sphBoundaryParticles& boundary,
+    const bool evaluate
 )
 {
     const label nF = positions.size();
@@ -217,12 +218,75 @@ void Foam::sphMorrisDynamics::load
         }
     }
 
+    if (evaluate)
+    {
+        search_.update(x_);
+        ++nSearches_;
+
+        rates_.calculate
+        (
+            search_, nF, x_, U_, mass_, rho_, dUdt_, drhodt_,
+            wallNormal_, wallDistance_
+        );
+    }
+}
+
+
+void Foam::sphMorrisDynamics::evaluateWithHalo
+(
+    const label nF,
+    sphHaloExchange& halo,
+    const bool predicted
+)
+{
+    const vectorField& Ueval = (predicted ? Ustar_ : U_);
+    const scalarField& rhoEval = (predicted ? rhoStar_ : rho_);
+
+    const sphBoundaryParticles others
+    (
+        halo.exchange
+        (
+            SubList<point>(x_, nF),
+            SubList<vector>(Ueval, nF),
+            SubList<scalar>(mass_, nF),
+            SubList<scalar>(rhoEval, nF)
+        )
+    );
+
+    const label nAll = nF + others.size();
+
+    x_.setSize(nAll);
+    U_.setSize(nAll);
+    Ustar_.setSize(nAll);
+    dUdt_.setSize(nAll);
+    mass_.setSize(nAll);
+    rho_.setSize(nAll);
+    rhoStar_.setSize(nAll);
+    drhodt_.setSize(nAll);
+
+    forAll(others.positions(), b)
+    {
+        const label k = nF + b;
+        x_[k] = others.positions()[b];
+        U_[k] = others.U()[b];
+        Ustar_[k] = others.U()[b];
+        mass_[k] = others.mass()[b];
+        rho_[k] = others.rho()[b];
+        rhoStar_[k] = others.rho()[b];
+    }
+
+    if (nF == 0)
+    {
+        return;
+    }
+
+    // The halo changes at every evaluation: a new pair list each time
     search_.update(x_);
     ++nSearches_;
 
     rates_.calculate
     (
-        search_, nF, x_, U_, mass_, rho_, dUdt_, drhodt_,
+        search_, nF, x_, Ueval, mass_, rhoEval, dUdt_, drhodt_,
         wallNormal_, wallDistance_
     );
 }
@@ -316,20 +380,21 @@ Foam::scalar Foam::sphMorrisDynamics::stableDeltaT
         return GREAT;
     }
 
-    load(positions, U, mass, rho, boundary);
+    load(positions, U, mass, rho, boundary, true);
 
     return timeStep_.deltaT(h_, props_.c(), props_.nu(), maxAcceleration(nF));
 }
 
 
-Foam::label Foam::sphMorrisDynamics::advance
+Foam::label Foam::sphMorrisDynamics::integrate
 (
     const scalar deltaT,
     UList<point>& positions,
     UList<vector>& U,
     const UList<scalar>& mass,
     UList<scalar>& rho,
-    sphBoundaryParticles& boundary
+    sphBoundaryParticles& boundary,
+    sphHaloExchange* haloPtr
 )
 {
     nSubSteps_ = 0;
@@ -337,18 +402,29 @@ Foam::label Foam::sphMorrisDynamics::advance
 
     const label nF = positions.size();
 
-    if (nF == 0 || !(deltaT > 0))
+    // With a halo, a part without particles still takes part in every
+    // exchange (they are collective)
+    if (!(deltaT > 0) || (nF == 0 && !haloPtr))
     {
         return 0;
     }
 
-    load(positions, U, mass, rho, boundary);
+    load(positions, U, mass, rho, boundary, !haloPtr);
 
-    const label nAll = x_.size();
+    if (haloPtr)
+    {
+        evaluateWithHalo(nF, *haloPtr, false);
+    }
+
     const bool planar = (kernelPtr_->nDim() == 2);
 
-    const scalar dtStable =
+    scalar dtStable =
         timeStep_.deltaT(h_, props_.c(), props_.nu(), maxAcceleration(nF));
+
+    if (haloPtr)
+    {
+        dtStable = haloPtr->minDeltaT(dtStable);
+    }
 
     const label nSub = max(label(1), label(std::ceil(deltaT/dtStable)));
     const scalar dt = deltaT/nSub;
@@ -375,6 +451,8 @@ Foam::label Foam::sphMorrisDynamics::advance
             vMax2 = max(vMax2, magSqr(U_[i]));
         }
 
+        const label nAll = x_.size();
+
         for (label i = nF; i < nAll; ++i)
         {
             Ustar_[i] = U_[i];
@@ -394,20 +472,29 @@ Foam::label Foam::sphMorrisDynamics::advance
             }
         }
 
-        // Rebuild the pair list if two particles may have closed the skin
-        disp += dt*Foam::sqrt(vMax2);
-        if (disp > maxDisp || skin_ == 0)
+        if (haloPtr)
         {
-            search_.update(x_);
-            ++nSearches_;
-            disp = 0;
+            // The other parts' particles at the same predicted state
+            evaluateWithHalo(nF, *haloPtr, true);
         }
+        else
+        {
+            // Rebuild the pair list if two particles may have closed the
+            // skin
+            disp += dt*Foam::sqrt(vMax2);
+            if (disp > maxDisp || skin_ == 0)
+            {
+                search_.update(x_);
+                ++nSearches_;
+                disp = 0;
+            }
 
-        rates_.calculate
-        (
-            search_, nF, x_, Ustar_, mass_, rhoStar_, dUdt_, drhodt_,
-            wallNormal_, wallDistance_
-        );
+            rates_.calculate
+            (
+                search_, nF, x_, Ustar_, mass_, rhoStar_, dUdt_, drhodt_,
+                wallNormal_, wallDistance_
+            );
+        }
 
         // Kick
         for (label i = 0; i < nF; ++i)
@@ -415,7 +502,7 @@ Foam::label Foam::sphMorrisDynamics::advance
             U_[i] += halfDt*dUdt_[i];
         }
 
-        for (label i = 0; i < nAll; ++i)
+        for (label i = 0; i < x_.size(); ++i)
         {
             rho_[i] += halfDt*drhodt_[i];
         }
@@ -429,15 +516,47 @@ Foam::label Foam::sphMorrisDynamics::advance
         rho[i] = rho_[k];
     }
 
-    scalarField& rhoB = boundary.rho();
-    for (label k = nF; k < nAll; ++k)
+    if (!haloPtr)
     {
-        rhoB[perm_[k] - nF] = rho_[k];
+        scalarField& rhoB = boundary.rho();
+        for (label k = nF; k < x_.size(); ++k)
+        {
+            rhoB[perm_[k] - nF] = rho_[k];
+        }
     }
 
     nSubSteps_ = nSub;
 
     return nSub;
+}
+
+
+Foam::label Foam::sphMorrisDynamics::advance
+(
+    const scalar deltaT,
+    UList<point>& positions,
+    UList<vector>& U,
+    const UList<scalar>& mass,
+    UList<scalar>& rho,
+    sphBoundaryParticles& boundary
+)
+{
+    return integrate(deltaT, positions, U, mass, rho, boundary, nullptr);
+}
+
+
+Foam::label Foam::sphMorrisDynamics::advance
+(
+    const scalar deltaT,
+    UList<point>& positions,
+    UList<vector>& U,
+    const UList<scalar>& mass,
+    UList<scalar>& rho,
+    sphHaloExchange& halo
+)
+{
+    sphBoundaryParticles none;
+    return integrate(deltaT, positions, U, mass, rho, none, &halo);
 }
 
 

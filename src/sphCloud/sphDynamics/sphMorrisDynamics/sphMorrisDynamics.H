@@ -42,6 +42,15 @@ Description
     (a spatial sort) at the start of each outer step, so that neighbours
     are close in memory; the caller's lists keep their order.
 
+    A distributed set (a decomposed case) is advanced part by part with a
+    sphHaloExchange: before every evaluation of the rates (the start state,
+    then each sub-step's predicted state) it supplies the other parts'
+    particles within reach at the same state, as fixed neighbours for that
+    evaluation only, and the stable sub-step is the smallest of all parts.
+    The pair terms are then those of the undivided set, bit for bit (each
+    pair's term is antisymmetric in floating point); only the order in which
+    each particle's terms are summed differs.
+
     Positions are wrapped into the periodic box in periodic directions.
     Masses are constant (volume = mass/rho). With zero particles advance
     returns at once. Fixed boundary particles (sphBoundaryParticles) with a
@@ -105,6 +114,7 @@ SourceFiles
 #include "sphNeighbourSearch.H"
 #include "sphMorrisRates.H"
 #include "sphBoundaryParticles.H"
+#include "sphHaloExchange.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -187,15 +197,38 @@ class sphMorrisDynamics
         //- Largest acceleration magnitude of the fluid particles, or |g|
         scalar maxAcceleration(const label nFluid) const;
 
-        //- Copy the particles and walls into the work arrays, wrap them,
-        //  search for pairs and evaluate the rates
+        //- Copy the particles and walls into the work arrays, wrap them
+        //  and, if evaluate, search for pairs and evaluate the rates
         void load
         (
             const UList<point>& positions,
             const UList<vector>& U,
             const UList<scalar>& mass,
             const UList<scalar>& rho,
-            const sphBoundaryParticles& boundary
+            const sphBoundaryParticles& boundary,
+            const bool evaluate
+        );
+
+        //- Put the halo of the first nF work particles' state (the start
+        //  state, or if predicted the predicted one) in the place of the
+        //  boundary particles, search for pairs and evaluate the rates
+        void evaluateWithHalo
+        (
+            const label nF,
+            sphHaloExchange& halo,
+            const bool predicted
+        );
+
+        //- Advance with walls or (haloPtr not null) with a halo
+        label integrate
+        (
+            const scalar deltaT,
+            UList<point>& positions,
+            UList<vector>& U,
+            const UList<scalar>& mass,
+            UList<scalar>& rho,
+            sphBoundaryParticles& boundary,
+            sphHaloExchange* haloPtr
         );
 
         //- No copy construct
@@ -307,6 +340,23 @@ public:
                 UList<vector>& U,
                 const UList<scalar>& mass,
                 UList<scalar>& rho
+            );
+
+            //- Advance one part of a distributed set of particles (no
+            //  walls): before each evaluation of the rates the halo
+            //  supplies the other parts' particles at the same state, and
+            //  the stable sub-step is the smallest of all parts, so the
+            //  rates are those of the undivided set up to the order of the
+            //  pair sums.  Collective: every part calls it, with or without
+            //  particles.  Not for periodic directions.
+            label advance
+            (
+                const scalar deltaT,
+                UList<point>& positions,
+                UList<vector>& U,
+                const UList<scalar>& mass,
+                UList<scalar>& rho,
+                sphHaloExchange& halo
             );
 };
 
