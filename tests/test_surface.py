@@ -192,6 +192,30 @@ def test_sphere_converges(cubes, mode):
             errors["8 (16^3, r=2)"][1])
 
 
+def test_particle_sphere_converges_with_the_lattice(cubes):
+    """A sphere of particles at the fine spacing, the lattice refined three
+    times on one grid (16^3; r = 2, 4, 8: 8, 16, 32 fine cells per radius):
+    volume and area errors both fall at every refinement (the kernel, 2.5
+    particle spacings wide, is resolved by the lattice, so the particle
+    lattice does not show through as roughness)."""
+    errors = []
+    for r in (2, 4, 8):
+        m = measure(cubes[16], "-mode", "particles", "-refinement", r,
+                    "-radius", RADIUS)
+        assert m["returncode"] == 0, m["output"][-2000:]
+        assert m["badEdges"] == 0
+        errors.append((m["volumeError"], m["areaError"]))
+        print(f"r = {r}: {m['cellsPerRadius']:.0f} fine cells per radius, "
+              f"volume {m['volumeError']:+.4%}, area {m['areaError']:+.4%}")
+    volume = [abs(v) for v, _ in errors]
+    area = [abs(a) for _, a in errors]
+    assert volume[0] < 0.01 and area[0] < 0.02
+    assert volume[0] > volume[1] > volume[2]
+    assert area[0] > area[1] > area[2]
+    # second order in the fine spacing, at least on the volume
+    assert volume[2] < volume[0] / 16
+
+
 def test_flat_surface_refines_interface_layer(cubes):
     """No particles, a flat surface: exactly the interface cells (mixed or
     a point neighbour differs: three layers) are refined, the surface lies

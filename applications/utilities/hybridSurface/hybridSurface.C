@@ -45,7 +45,7 @@ Usage
     refinement      4;
     isoValue        0.5;
     cloud           sphCloud;
-    kernelScale     1;
+    kernelScale     2.5;
     matchVolume     true;
     closeBoundary   true;   // capped where the liquid meets walls
     writeLattice    false;  // also <time>/hybridSurfaceLattice.vtu

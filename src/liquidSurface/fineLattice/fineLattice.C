@@ -31,16 +31,50 @@ namespace Foam
     //- Volume fractions this close to 0 or 1 count as pure
     static const scalar pureTol = 1e-8;
 
-    //- Kernel spacing of a particle: its own size or the fine spacing
-    static scalar kernelSpacing
+    //- Kernel spacing of every particle: kernelScale times the particle
+    //  spacing of its neighbourhood, at least the fine spacing.  The
+    //  spacing is the cube root of the largest particle volume in the
+    //  particle's cell and its face neighbours, not the particle's own:
+    //  particles that carry a part volume (at a surface, partly absorbed)
+    //  sit on the same lattice as their full neighbours and must blur as
+    //  widely, or their narrower kernels roughen the surface.
+    static scalarField kernelSpacings
     (
-        const scalar volume,
-        const scalar cellVolume,
+        const fvMesh& mesh,
+        const labelUList& particleCells,
+        const scalarField& particleVolumes,
         const label r,
         const scalar kernelScale
     )
     {
-        return max(kernelScale*cbrt(volume), cbrt(cellVolume)/r);
+        scalarField cellMax(mesh.nCells(), Zero);
+        forAll(particleCells, parti)
+        {
+            const label celli = particleCells[parti];
+            if (celli >= 0)
+            {
+                cellMax[celli] = max(cellMax[celli], particleVolumes[parti]);
+            }
+        }
+
+        const labelListList& cellCells = mesh.cellCells();
+        scalarField sp(particleCells.size(), Zero);
+        forAll(particleCells, parti)
+        {
+            const label celli = particleCells[parti];
+            if (celli < 0)
+            {
+                continue;
+            }
+            scalar v = cellMax[celli];
+            for (const label nbr : cellCells[celli])
+            {
+                v = max(v, cellMax[nbr]);
+            }
+            sp[parti] =
+                max(kernelScale*cbrt(v), cbrt(mesh.V()[celli])/r);
+        }
+        return sp;
     }
 
     //- Support radius of the quadratic B-spline, in kernel spacings
@@ -576,7 +610,8 @@ Foam::fineLattice::fineLattice
     particleFraction_(),
     conservationError_(0),
     nLostParticles_(0),
-    polyLiquid_()
+    polyLiquid_(),
+    tentFraction_()
 {
     if (r_ < 1)
     {
@@ -614,6 +649,13 @@ Foam::fineLattice::fineLattice
     bitSet particleCells(mesh_.nCells());
     bitSet visited(mesh_.nCells());
     DynamicList<label> found;
+    const scalarField spacing
+    (
+        kernelSpacings
+        (
+            mesh_, particleCell, particleVolumes, r_, kernelScale
+        )
+    );
     forAll(particlePositions, parti)
     {
         const label celli = particleCell[parti];
@@ -622,10 +664,7 @@ Foam::fineLattice::fineLattice
             continue;
         }
         const point& x = particlePositions[parti];
-        const scalar sp = kernelSpacing
-        (
-            particleVolumes[parti], mesh_.V()[celli], r_, kernelScale
-        );
+        const scalar sp = spacing[parti];
         const scalar H = kernelSupport*sp;
 
         found.clear();
@@ -707,12 +746,26 @@ void Foam::fineLattice::splat
     }
     polyLiquid_.setSize(nonHexActive_.size());
     polyLiquid_ = Zero;
+    tentFraction_.setSize(points_.size());
+    tentFraction_ = Zero;
+    const scalarField tentSpacing
+    (
+        kernelSpacings(mesh_, particleCells, particleVolumes, r_, 1)
+    );
+    DynamicList<scalar> tents;
 
     labelList stamp(points_.size(), -1);
     bitSet visited(mesh_.nCells());
     DynamicList<label> found;
     DynamicList<label> nodes;
     DynamicList<scalar> weights;
+    const scalarField spacing
+    (
+        kernelSpacings
+        (
+            mesh_, particleCells, particleVolumes, r_, kernelScale
+        )
+    );
 
     forAll(particlePositions, parti)
     {
@@ -728,10 +781,7 @@ void Foam::fineLattice::splat
             continue;
         }
         const point& x = particlePositions[parti];
-        const scalar sp = kernelSpacing
-        (
-            particleVolumes[parti], mesh_.V()[celli], r_, kernelScale
-        );
+        const scalar sp = spacing[parti];
         const scalar H = kernelSupport*sp;
 
         found.clear();
@@ -740,6 +790,7 @@ void Foam::fineLattice::splat
 
         nodes.clear();
         weights.clear();
+        tents.clear();
         scalar sumWV = 0;
         for (const label c : found)
         {
@@ -763,6 +814,7 @@ void Foam::fineLattice::splat
                 {
                     nodes.append(n);
                     weights.append(w);
+                    tents.append(0);
                     sumWV += w*volumes_[n];
                 }
             }
@@ -778,6 +830,28 @@ void Foam::fineLattice::splat
         forAll(nodes, i)
         {
             particleFraction_[nodes[i]] += scale*weights[i];
+        }
+
+        // The same volume by a tent of the particle spacing: the liquid
+        // the volume matching aims at, with short tails
+        const scalar a = tentSpacing[parti];
+        scalar sumTV = 0;
+        forAll(nodes, i)
+        {
+            const vector d = (points_[nodes[i]] - x)/a;
+            const scalar w =
+                max(1 - mag(d.x()), 0)*max(1 - mag(d.y()), 0)
+               *max(1 - mag(d.z()), 0);
+            tents[i] = w;
+            sumTV += w*volumes_[nodes[i]];
+        }
+        if (sumTV > 0)
+        {
+            forAll(nodes, i)
+            {
+                tentFraction_[nodes[i]] +=
+                    particleVolumes[parti]/sumTV*tents[i];
+            }
         }
     }
 }
@@ -823,6 +897,10 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
     (
         particleFraction_.size() ? particleFraction_ : scalarField(nNodes, 0)
     );
+    const scalarField ft
+    (
+        tentFraction_.size() ? tentFraction_ : scalarField(nNodes, 0)
+    );
 
     const labelListList& pointCells = mesh_.pointCells();
     const scalarField& V = mesh_.V();
@@ -837,6 +915,8 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
 
     // Liquid volume of each refined cell: grid plus splatted particles
     scalarField liquid(cells_.size());
+    // and the same with the particles' tent splat, the matching's target
+    scalarField targetLiquid(cells_.size());
     // (calculated patches: the case's boundary conditions, e.g. inletOutlet
     // needing phi, are not evaluated; values are set below)
     volScalarField alphaTotal
@@ -858,6 +938,7 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
     forAll(cells_, ci)
     {
         scalar particleV = 0;
+        scalar tentV = 0;
         for (label k = 0; k < r_; ++k)
         {
             for (label j = 0; j < r_; ++j)
@@ -866,10 +947,10 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
                 {
                     for (label m = 0; m < 8; ++m)
                     {
-                        particleV += fp
-                        [
-                            node(ci, i + hexA[m], j + hexB[m], k + hexC[m])
-                        ];
+                        const label n =
+                            node(ci, i + hexA[m], j + hexB[m], k + hexC[m]);
+                        particleV += fp[n];
+                        tentV += ft[n];
                     }
                 }
             }
@@ -878,6 +959,8 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
         liquid[ci] =
             min(alpha[celli]*V[celli] + particleV*V[celli]/r3/8.0, V[celli]);
         alphaTotal[celli] = liquid[ci]/V[celli];
+        targetLiquid[ci] =
+            min(alpha[celli]*V[celli] + tentV*V[celli]/r3/8.0, V[celli]);
     }
     forAll(nonHexActive_, i)
     {
@@ -992,7 +1075,7 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
             for (const label celli : pointCells[pointi])
             {
                 const label cj = refinedIndex[celli];
-                target += liquid[cj];
+                target += targetLiquid[cj];
                 const scalar w = V[celli]/ns3;
                 for (label k = 0; k < ns; ++k)
                 {

@@ -47,11 +47,22 @@ Description
     exact for a plane interface normal to a grid direction.
 
     Step 2, particles: each particle's volume is splatted with a tensor
-    quadratic B-spline kernel of spacing s = max(kernelScale V^(1/3), h)
-    (h: fine spacing of its cell; support 1.5 s; a partition of unity on a
-    particle lattice of spacing s, so packed particles give a flat 1) and
-    normalised per particle with the node dual volumes: sum(phi_n V_n)
-    equals the particle volume to round-off.
+    quadratic B-spline kernel of spacing s = max(kernelScale d, h), d the
+    particle spacing (cube root of the largest particle volume in the
+    particle's cell and its face neighbours, so particles carrying part
+    volumes blur as widely as their full neighbours), h the fine spacing of
+    its cell; support 1.5 s; a partition of unity on a particle lattice, so
+    packed particles give a flat 1.  It is normalised per particle with
+    the node dual volumes: sum(phi_n V_n) equals the particle volume to
+    round-off.  The kernel must be wider than both lattices: at s = d
+    (kernelScale 1) it is sampled by about three fine nodes per direction
+    and the particle lattice shows through, so the surface stays rough at
+    the scale of the particles however fine the lattice (area +0.45 %,
+    +0.77 %, +1.23 % at 8, 16, 32 fine cells per radius on a sphere of
+    particles); hence the default kernelScale 2.5, whose blur the volume
+    matching below takes back.  Each particle's volume is also spread by a
+    tent of spacing max(d, h) (short tails): the liquid per cell that the
+    volume matching aims at.
 
     Combination, the particles predominating: with alphaTotal the cell
     liquid fraction of grid plus splatted particles and g_total its
@@ -73,13 +84,13 @@ Description
     radius, for the grid part and for the particle kernels alike.  Every
     point whose surrounding cells the 0.5 level passes through therefore
     finds the level theta at which the combined field encloses exactly the
-    liquid of those cells (grid plus splatted particles; bisection on 6^3
-    trilinear samples per cell), and the field is shifted
+    liquid of those cells (grid plus the particles' tent splat, not the
+    wide kernels, whose tails would leave the cells and lower the target;
+    bisection on 6^3 trilinear samples per cell), and the field is shifted
     by the trilinear offset 0.5 - theta and kept in [0, 1].  The 0.5 level
-    then encloses the liquid around every point and stays continuous; the
-    point patch also takes in the kernel tails next to the surface.  Points
-    that touch unrefined cells get no offset, so the blocks agree with the
-    constant fields of the unrefined cells next to them.
+    then encloses the liquid around every point and stays continuous.
+    Points that touch unrefined cells get no offset, so the blocks agree
+    with the constant fields of the unrefined cells next to them.
 
 Usage
     \verbatim
@@ -187,6 +198,10 @@ private:
 
         //- Particle volume in each non-hex active cell (coarse fallback)
         scalarField polyLiquid_;
+
+        //- Fine fraction from the particles by a tent of the particle
+        //  spacing (short tails): the liquid the volume matching aims at
+        scalarField tentFraction_;
 
 
     // Private Member Functions

@@ -30,7 +30,7 @@ Foam::liquidSurface::liquidSurface
     refinement_(dict.getOrDefault<label>("refinement", 2)),
     isoValue_(dict.getOrDefault<scalar>("isoValue", 0.5)),
     cloudName_(dict.getOrDefault<word>("cloud", "sphCloud")),
-    kernelScale_(dict.getOrDefault<scalar>("kernelScale", 1)),
+    kernelScale_(dict.getOrDefault<scalar>("kernelScale", 2.5)),
     matchVolume_(dict.getOrDefault<bool>("matchVolume", true)),
     closeBoundary_(dict.getOrDefault<bool>("closeBoundary", true)),
     lattice_(),

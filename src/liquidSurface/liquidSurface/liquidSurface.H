@@ -27,7 +27,7 @@ Usage
     refinement      4;
     isoValue        0.5;
     cloud           sphCloud;
-    kernelScale     1;
+    kernelScale     2.5;
     matchVolume     true;
     closeBoundary   true;
     \endverbatim
@@ -38,7 +38,7 @@ Usage
         refinement   | fine sub-cells per cell edge (>= 1)  | no  | 2
         isoValue     | surface level, 0 < isoValue < 1      | no  | 0.5
         cloud        | particle cloud name                  | no  | sphCloud
-        kernelScale  | kernel spacing / V^(1/3) (> 0)       | no  | 1
+        kernelScale  | kernel spacing / particle spacing (> 0) | no | 2.5
         matchVolume  | 0.5 level encloses the liquid        | no  | true
         closeBoundary | capped where liquid meets walls     | no  | true
     \endtable

@@ -90,7 +90,7 @@ int main(int argc, char *argv[])
     argList::addOption("centre", "point", "sphere centre");
     argList::addOption("matchVolume", "bool", "volume matching");
     argList::addOption("particleSpacing", "scalar", "in fine cells (1)");
-    argList::addOption("kernelScale", "scalar", "tent half-width factor");
+    argList::addOption("kernelScale", "scalar", "kernel / particle spacing");
     argList::addOption("volumeTol", "scalar", "volume error (0.01)");
     argList::addOption("areaTol", "scalar", "area error (0.02)");
     argList::addBoolOption("write", "write alpha.water and the particles");
@@ -115,7 +115,10 @@ int main(int argc, char *argv[])
     dict.add("refinement", r);
     dict.add("matchVolume", args.getOrDefault<bool>("matchVolume", true));
     const scalar dp = h*args.getOrDefault<scalar>("particleSpacing", 1);
-    dict.add("kernelScale", args.getOrDefault<scalar>("kernelScale", 1));
+    if (args.found("kernelScale"))
+    {
+        dict.add("kernelScale", args.get<scalar>("kernelScale"));
+    }
 
     const bool gridPart = (mode == "grid" || mode == "half");
     const bool particlePart = (mode == "particles" || mode == "half");

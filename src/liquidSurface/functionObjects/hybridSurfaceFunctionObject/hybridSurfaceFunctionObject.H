@@ -64,7 +64,7 @@ Usage
             refinement      2;
             isoValue        0.5;
             cloud           sphCloud;
-            kernelScale     1;
+            kernelScale     2.5;
             matchVolume     true;
             closeBoundary   true;
             writeLattice    false;
