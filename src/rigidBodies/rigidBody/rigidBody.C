@@ -388,18 +388,19 @@ Foam::vector Foam::rigidBody::velocity
 }
 
 
-bool Foam::rigidBody::inside(const point& x) const
+bool Foam::rigidBody::inside(const point& x, const kinematics& k) const
 {
-    return shape_->signedDistance(localPoint(x, current_)) < 0;
+    return shape_->signedDistance(localPoint(x, k)) < 0;
 }
 
 
 Foam::rigidBody::surfaceInfo Foam::rigidBody::nearestSurface
 (
-    const point& x
+    const point& x,
+    const kinematics& k
 ) const
 {
-    const point p(localPoint(x, current_));
+    const point p(localPoint(x, k));
 
     surfaceInfo info;
     info.distance = shape_->signedDistance(p);
@@ -407,14 +408,14 @@ Foam::rigidBody::surfaceInfo Foam::rigidBody::nearestSurface
 
     // Back to global coordinates; in 2D the point keeps its own position
     // along the empty direction
-    point s(current_.centre + (current_.Q & shape_->nearestSurfacePoint(p)));
+    point s(k.centre + (k.Q & shape_->nearestSurfacePoint(p)));
     if (emptyDir_ >= 0)
     {
         s[emptyDir_] = x[emptyDir_];
     }
     info.surfacePoint = s;
-    info.normal = (current_.Q & shape_->outwardNormal(p));
-    info.velocity = velocity(s, current_);
+    info.normal = (k.Q & shape_->outwardNormal(p));
+    info.velocity = velocity(s, k);
 
     return info;
 }

@@ -317,12 +317,26 @@ public:
             }
 
             //- Is a point inside the body?
-            bool inside(const point& x) const;
+            bool inside(const point& x, const kinematics& k) const;
+
+            bool inside(const point& x) const
+            {
+                return inside(x, current_);
+            }
 
             //- Inside or not, signed distance, nearest surface point, its
             //  outward normal and the body velocity there: the query the
-            //  particle cloud will use for collisions
-            surfaceInfo nearestSurface(const point& x) const;
+            //  particle cloud uses for collisions (sphRigidBodyWall)
+            surfaceInfo nearestSurface
+            (
+                const point& x,
+                const kinematics& k
+            ) const;
+
+            surfaceInfo nearestSurface(const point& x) const
+            {
+                return nearestSurface(x, current_);
+            }
 
 
         // Motion

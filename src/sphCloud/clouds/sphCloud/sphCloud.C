@@ -129,9 +129,15 @@ Foam::sphCloud::sphCloud
     rho0_(0),
     restitution_(0),
     outflowVolume_(0),
-    nOutflow_(0)
+    nOutflow_(0),
+    bodyInteraction_(),
+    nBodyHits_(0),
+    nBodyStuck_(0)
 {
     readProperties();
+
+    bodyInteraction_ =
+        sphBodyInteractionModel::New(subModels_, mesh_, restitution_);
 
     if (readFields)
     {
@@ -256,7 +262,29 @@ Foam::scalar Foam::sphCloud::moveParticles
     sphParcel::trackingData td(*this, restitution_);
     td.setEndVelocity(endVelocity);
 
+    // The bodies at the end of the step: the particles end outside them
+    const bool bodies = bodyInteraction_->active();
+    if (bodies)
+    {
+        bodyInteraction_->correct();
+        td.setBodies(&bodyInteraction_());
+    }
+
     Cloud<sphParcel>::move(*this, td, dt);
+
+    if (bodies)
+    {
+        nBodyHits_ = returnReduce(td.nBodyHits(), sumOp<label>());
+        nBodyStuck_ = returnReduce(td.nBodyStuck(), sumOp<label>());
+
+        if (nBodyStuck_)
+        {
+            WarningInFunction
+                << nBodyStuck_ << " particles of cloud " << name()
+                << " could not be put out of a body (its surface beyond a"
+                << " wall of the mesh)" << endl;
+        }
+    }
 
     const scalar vOut = returnReduce(td.outflowVolume(), sumOp<scalar>());
     const label nOut = returnReduce(td.nOutflow(), sumOp<label>());

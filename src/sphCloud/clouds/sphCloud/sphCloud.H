@@ -74,6 +74,7 @@ Usage
         constantProperties | particle properties          | if active |
         rho0         | density [kg/m^3] (constantProperties) | if active |
         subModels    | sub-model selections               | if active |
+        bodyInteractionModel | moving bodies as walls (subModels) | no | none
     \endtable
 
     Solver side:
@@ -101,6 +102,7 @@ SourceFiles
 #include "IOdictionary.H"
 #include "Switch.H"
 #include "wordList.H"
+#include "sphBodyInteractionModel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -146,6 +148,14 @@ class sphCloud
 
         //- Cumulative number of particles left through open patches
         label nOutflow_;
+
+        //- The moving bodies the particles meet (none: no bodies)
+        autoPtr<sphBodyInteractionModel> bodyInteraction_;
+
+        //- Particles put back out of a body in the last move, and those
+        //  that could not be, all processors
+        label nBodyHits_;
+        label nBodyStuck_;
 
 
     // Private Member Functions
@@ -250,6 +260,25 @@ public:
                 return restitution_;
             }
 
+            //- The moving bodies the particles meet (subModels entry
+            //  bodyInteractionModel, default none)
+            const sphBodyInteractionModel& bodyInteraction() const
+            {
+                return *bodyInteraction_;
+            }
+
+            //- Particles put back out of a body in the last move, and those
+            //  that could not be (all processors)
+            label nBodyHits() const
+            {
+                return nBodyHits_;
+            }
+
+            label nBodyStuck() const
+            {
+                return nBodyStuck_;
+            }
+
 
         // Bookkeeping (parallel-reduced)
 
@@ -288,9 +317,10 @@ public:
         // Evolution
 
             //- Move all particles by their velocity over dt through the
-            //  mesh (walls reflect, open patches remove, processor patches
-            //  transfer).  Returns the volume that left the domain in this
-            //  call, on all processors [m^3].  Does nothing if inactive.
+            //  mesh (walls and moving bodies reflect, open patches remove,
+            //  processor patches transfer).  Returns the volume that left
+            //  the domain in this call, on all processors [m^3].  Does
+            //  nothing if inactive.
             //  With endVelocity, each parcel tracks with U and ends its
             //  track with UEnd (an SPH step's mean and end velocities).
             scalar moveParticles

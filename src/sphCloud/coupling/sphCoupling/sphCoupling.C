@@ -53,6 +53,7 @@ Foam::sphCoupling::sphCoupling
     }
 
     seeding_ = seedingModel::New(subModels, mesh_);
+    seeding_->setBodies(cloud_.bodyInteraction());
     absorption_ = absorptionModel::New(subModels, mesh_);
 
     dynamics_.reset

@@ -22,6 +22,7 @@ License
 #include "symmetryPolyPatch.H"
 #include "symmetryPlanePolyPatch.H"
 #include "transform.H"
+#include "sphBodyInteractionModel.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -43,7 +44,10 @@ Foam::sphParcel::trackingData::trackingData
     restitution_(restitution),
     endVelocity_(false),
     outflowVolume_(0),
-    nOutflow_(0)
+    nOutflow_(0),
+    bodies_(nullptr),
+    nBodyHits_(0),
+    nBodyStuck_(0)
 {
     if (restitution_ < 0 || restitution_ > 1)
     {
@@ -119,6 +123,11 @@ bool Foam::sphParcel::move
         age_ += (stepFraction() - f0)*trackTime;
     }
 
+    if (td.bodies() && td.keepParticle && !td.switchProcessor)
+    {
+        hitBodies(cloud, td);
+    }
+
     if (td.endVelocity() && td.keepParticle && !td.switchProcessor)
     {
         U_ = UEnd_;
@@ -184,6 +193,52 @@ void Foam::sphParcel::hitWallPatch(Cloud<sphParcel>&, trackingData& td)
             UEnd_ -= (1 + td.restitution())*UEndn*nw;
         }
     }
+}
+
+
+void Foam::sphParcel::hitBodies(Cloud<sphParcel>& cloud, trackingData& td)
+{
+    sphBodyInteractionModel::contactInfo info;
+
+    if (!td.bodies()->contact(position(), cell(), info))
+    {
+        return;
+    }
+
+    const vector& n = info.normal;
+    const scalar e = td.bodies()->restitution();
+
+    // The velocity relative to the surface: only an approach is reflected
+    const scalar Un = (U_ - info.velocity) & n;
+    if (Un < 0)
+    {
+        U_ -= (1 + e)*Un*n;
+    }
+    if (td.endVelocity())
+    {
+        const scalar UEndn = (UEnd_ - info.velocity) & n;
+        if (UEndn < 0)
+        {
+            UEnd_ -= (1 + e)*UEndn*n;
+        }
+    }
+
+    // Out to the surface through the mesh, with no change of the step
+    // fraction: a wall on the way stops it (hitWallPatch), a processor
+    // patch hands it over and the next processor finishes the move
+    const vector d = info.target - position();
+    const scalar f = track(d, 0);
+
+    if (f > 0 && onBoundaryFace())
+    {
+        hitFace(f*d, cloud, td);
+    }
+
+    td.addBodyHit
+    (
+        td.keepParticle && !td.switchProcessor
+     && td.bodies()->inside(position())
+    );
 }
 
 

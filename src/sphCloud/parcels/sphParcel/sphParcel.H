@@ -45,6 +45,13 @@ Description
     outlets, open atmosphere) remove the particle and add its volume to the
     outflow counter of the trackingData.
 
+    Moving bodies (sphBodyInteractionModel, given to the trackingData) are
+    walls too: a particle whose track ends inside a body, or within its
+    skin, is tracked on to the surface point plus the skin (through the
+    mesh, so walls and processor patches still act on the way), and the
+    normal part of its velocity relative to the surface's is reflected with
+    the body's restitution (hitBodies).
+
 Usage
     \verbatim
     sphParcel::trackingData td(cloud, 0.5);     // restitution coefficient
@@ -73,6 +80,7 @@ namespace Foam
 
 // Forward declarations
 class sphParcel;
+class sphBodyInteractionModel;
 Ostream& operator<<(Ostream&, const sphParcel&);
 
 /*---------------------------------------------------------------------------*\
@@ -139,6 +147,16 @@ public:
             //- Number of particles removed on open patches (local)
             label nOutflow_;
 
+            //- The moving bodies, or nullptr when there are none
+            const sphBodyInteractionModel* bodies_;
+
+            //- Particles put back out of a body in this move
+            label nBodyHits_;
+
+            //- Particles that could not be put back out (the surface point
+            //  beyond a wall of the mesh)
+            label nBodyStuck_;
+
 
     public:
 
@@ -189,6 +207,36 @@ public:
             {
                 outflowVolume_ += v;
                 ++nOutflow_;
+            }
+
+            //- The moving bodies (nullptr: none)
+            const sphBodyInteractionModel* bodies() const
+            {
+                return bodies_;
+            }
+
+            void setBodies(const sphBodyInteractionModel* bodies)
+            {
+                bodies_ = bodies;
+            }
+
+            label nBodyHits() const
+            {
+                return nBodyHits_;
+            }
+
+            label nBodyStuck() const
+            {
+                return nBodyStuck_;
+            }
+
+            void addBodyHit(const bool stuck)
+            {
+                ++nBodyHits_;
+                if (stuck)
+                {
+                    ++nBodyStuck_;
+                }
             }
     };
 
@@ -369,6 +417,11 @@ public:
 
             //- Wall: reflect the normal velocity with restitution
             void hitWallPatch(Cloud<sphParcel>& cloud, trackingData& td);
+
+            //- Moving bodies: a particle inside one, or within its skin, is
+            //  tracked out to the surface and its velocity relative to the
+            //  surface reflected (both U and the end velocity)
+            void hitBodies(Cloud<sphParcel>& cloud, trackingData& td);
 
 
         // Transformations

@@ -160,6 +160,16 @@ Foam::label Foam::absorptionModels::alphaThreshold::absorb
     // depend on the order in which the particles are visited
     const scalarField alpha0(alpha.primitiveField());
 
+    // Moving bodies are walls: the part of a cell they cover has no room
+    // for the returned liquid (the solid fraction counts as full)
+    const sphBodyInteractionModel& bodies = cloud.bodyInteraction();
+    tmp<scalarField> tfull(alpha0);
+    if (bodies.active())
+    {
+        tfull = min(alpha0 + bodies.solidFraction(), scalar(1));
+    }
+    const scalarField& full = tfull();
+
     // Relative slack of the time tests: n steps of T/n reach T
     const scalar tol = 1 - 1e-9;
 
@@ -197,7 +207,7 @@ Foam::label Foam::absorptionModels::alphaThreshold::absorb
         );
 
         const scalar left =
-            deposit(p.cell(), p.volume(), m, alpha0, dVolume, dMomentum);
+            deposit(p.cell(), p.volume(), m, full, dVolume, dMomentum);
 
         if (left > 0)
         {

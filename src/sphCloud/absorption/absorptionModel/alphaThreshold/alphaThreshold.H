@@ -44,7 +44,9 @@ Description
     cell.  A particle whose volume does not all fit keeps the rest (and
     its velocity) and stays; it is counted in nPartial and carriedVolume,
     not in the number absorbed.  See absorptionModel for the conservation
-    contract.
+    contract.  Moving bodies of the cloud (sphCloud::bodyInteraction) are
+    walls: the part of a cell a body covers has no room (its solid
+    fraction counts as liquid), so no liquid is put inside a body.
 
     Defaults: airborneAlpha = alphaAbsorb = 0.5, the alpha = 0.5 level
     commonly taken as the VOF free surface (the report does not give a

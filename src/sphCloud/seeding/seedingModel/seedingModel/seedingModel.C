@@ -37,7 +37,8 @@ Foam::seedingModel::seedingModel
 )
 :
     mesh_(mesh),
-    coeffs_(subModels.subOrEmptyDict(modelType + "Coeffs"))
+    coeffs_(subModels.subOrEmptyDict(modelType + "Coeffs")),
+    bodies_(nullptr)
 {}
 
 

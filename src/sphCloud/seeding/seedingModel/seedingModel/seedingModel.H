@@ -26,6 +26,10 @@ Description
     total liquid volume (grid plus particles) is conserved.  The model
     never takes more than alpha*V from a cell.
 
+    Moving bodies (sphBodyInteractionModel, given by setBodies) are walls
+    for seeding: no particles from cells whose centre a body covers, and
+    none at points inside a body.
+
     Selected by the keyword seedingModel in the subModels dictionary of
     constant/sphCloudProperties; coefficients in \<model\>Coeffs.
 
@@ -53,6 +57,7 @@ SourceFiles
 #include "runTimeSelectionTables.H"
 #include "IDLList.H"
 #include "sphParcel.H"
+#include "sphBodyInteractionModel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -74,6 +79,9 @@ protected:
 
         //- The model's coefficients (\<type\>Coeffs, empty if absent)
         const dictionary coeffs_;
+
+        //- The moving bodies (nullptr: none)
+        const sphBodyInteractionModel* bodies_;
 
 
 public:
@@ -142,6 +150,13 @@ public:
         const dictionary& coeffs() const
         {
             return coeffs_;
+        }
+
+        //- Treat the bodies of the model as walls (ignored if the model
+        //  has no bodies)
+        void setBodies(const sphBodyInteractionModel& bodies)
+        {
+            bodies_ = (bodies.active() ? &bodies : nullptr);
         }
 
         //- Seed from alpha and U over the current time step: append the new

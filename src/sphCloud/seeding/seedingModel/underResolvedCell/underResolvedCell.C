@@ -222,6 +222,7 @@ Foam::label Foam::seedingModels::underResolvedCell::seed
         if
         (
             mag(nOut) == 0
+         || (bodies_ && bodies_->covered(celli))
          || !selected(celli, alpha[celli], U[celli], nOut, dt)
         )
         {
@@ -258,8 +259,15 @@ Foam::label Foam::seedingModels::underResolvedCell::seed
         const List<point> pts = plic.samplePoints(n, rnd);
 
         scalar taken = 0;
+        label nMade = 0;
         forAll(pts, k)
         {
+            // A body is a wall: no particle inside it (its liquid stays)
+            if (bodies_ && bodies_->inside(pts[k]))
+            {
+                continue;
+            }
+
             sphParcel* p = new sphParcel
             (
                 mesh_,
@@ -275,10 +283,11 @@ Foam::label Foam::seedingModels::underResolvedCell::seed
             // cell in a neighbour: the liquid is still taken from celli
             particles.append(p);
             taken += vp;
+            ++nMade;
         }
 
         dV[celli] = taken;
-        nNew += n;
+        nNew += nMade;
     }
 
     return nNew;

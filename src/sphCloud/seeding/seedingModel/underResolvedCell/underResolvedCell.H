@@ -36,6 +36,9 @@ Description
     maxParticlesPerCell; so at most seedFraction*alpha*V is taken, never
     more than the cell holds.  Each particle gets the grid velocity
     interpolated (cell-point) at its position and the cloud's density.
+    With moving bodies (seedingModel::setBodies) a cell whose centre a body
+    covers seeds nothing, and a sample point inside a body is dropped (its
+    volume stays in the cell).
 
     Defaults: alphaMin 0.01 and alphaMax 0.99.  Below 1% a cell's liquid is
     mostly the smeared tail of the VOF interface (and too little for a

@@ -1,0 +1,50 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, built on OpenFOAM v1912.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+\*---------------------------------------------------------------------------*/
+
+#include "noBodyInteraction.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace sphBodyInteractionModels
+{
+    defineTypeNameAndDebug(noBodyInteraction, 0);
+    addToRunTimeSelectionTable
+    (
+        sphBodyInteractionModel,
+        noBodyInteraction,
+        dictionary
+    );
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::sphBodyInteractionModels::noBodyInteraction::noBodyInteraction
+(
+    const dictionary& subModels,
+    const fvMesh& mesh,
+    const scalar wallRestitution
+)
+:
+    sphBodyInteractionModel(typeName, subModels, mesh, wallRestitution)
+{}
+
+
+// ************************************************************************* //

@@ -1,0 +1,108 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, built on OpenFOAM v1912.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+Class
+    Foam::sphBodyInteractionModels::noBodyInteraction
+
+Description
+    No bodies: the particles meet only the mesh's patches, and the cloud
+    makes no body test at all.
+
+Usage
+    \verbatim
+    subModels { bodyInteractionModel none; }    // the default
+    \endverbatim
+
+SourceFiles
+    noBodyInteraction.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef noBodyInteraction_H
+#define noBodyInteraction_H
+
+#include "sphBodyInteractionModel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace sphBodyInteractionModels
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class noBodyInteraction Declaration
+\*---------------------------------------------------------------------------*/
+
+class noBodyInteraction
+:
+    public sphBodyInteractionModel
+{
+public:
+
+    //- Runtime type information
+    TypeName("none");
+
+
+    // Constructors
+
+        noBodyInteraction
+        (
+            const dictionary& subModels,
+            const fvMesh& mesh,
+            const scalar wallRestitution
+        );
+
+
+    //- Destructor
+    virtual ~noBodyInteraction() = default;
+
+
+    // Member Functions
+
+        //- No bodies
+        virtual bool active() const
+        {
+            return false;
+        }
+
+        //- Nothing to update
+        virtual void correct()
+        {}
+
+        //- Never in contact
+        virtual bool contact(const point&, const label, contactInfo&) const
+        {
+            return false;
+        }
+
+        //- Never inside
+        virtual bool inside(const point&) const
+        {
+            return false;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace sphBodyInteractionModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,62 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, built on OpenFOAM v1912.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+\*---------------------------------------------------------------------------*/
+
+#include "sphBodyInteractionModel.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(sphBodyInteractionModel, 0);
+    defineRunTimeSelectionTable(sphBodyInteractionModel, dictionary);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::sphBodyInteractionModel::sphBodyInteractionModel
+(
+    const word& modelType,
+    const dictionary& subModels,
+    const fvMesh& mesh,
+    const scalar wallRestitution
+)
+:
+    mesh_(mesh),
+    coeffs_(subModels.subOrEmptyDict(modelType + "Coeffs")),
+    restitution_(wallRestitution),
+    solidFraction_()
+{
+    const dictionary* dictPtr =
+        subModels.findDict(modelType + "Coeffs", keyType::LITERAL);
+
+    if (dictPtr)
+    {
+        restitution_ =
+            dictPtr->getOrDefault<scalar>("restitution", wallRestitution);
+
+        if (restitution_ < 0 || restitution_ > 1)
+        {
+            FatalIOErrorInFunction(*dictPtr)
+                << "Entry 'restitution' must lie in [0, 1], found "
+                << restitution_ << exit(FatalIOError);
+        }
+    }
+}
+
+
+// ************************************************************************* //

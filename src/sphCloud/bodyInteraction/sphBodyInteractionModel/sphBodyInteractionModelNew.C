@@ -1,0 +1,57 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, built on OpenFOAM v1912.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+\*---------------------------------------------------------------------------*/
+
+#include "sphBodyInteractionModel.H"
+
+// * * * * * * * * * * * * * * * * Selector  * * * * * * * * * * * * * * * * //
+
+Foam::autoPtr<Foam::sphBodyInteractionModel>
+Foam::sphBodyInteractionModel::New
+(
+    const dictionary& subModels,
+    const fvMesh& mesh,
+    const scalar wallRestitution
+)
+{
+    const word modelType
+    (
+        subModels.getOrDefault<word>("bodyInteractionModel", "none")
+    );
+
+    Info<< "Selecting body interaction model " << modelType << endl;
+
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
+
+    if (!cstrIter.found())
+    {
+        FatalIOErrorInLookup
+        (
+            subModels,
+            "bodyInteractionModel",
+            modelType,
+            *dictionaryConstructorTablePtr_
+        ) << exit(FatalIOError);
+    }
+
+    return autoPtr<sphBodyInteractionModel>
+    (
+        cstrIter()(subModels, mesh, wallRestitution)
+    );
+}
+
+
+// ************************************************************************* //

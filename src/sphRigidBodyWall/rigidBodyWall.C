@@ -1,0 +1,187 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, built on OpenFOAM v1912.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+\*---------------------------------------------------------------------------*/
+
+#include "rigidBodyWall.H"
+#include "addToRunTimeSelectionTable.H"
+#include "boundBox.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace sphBodyInteractionModels
+{
+    defineTypeNameAndDebug(rigidBodyWall, 0);
+    addToRunTimeSelectionTable
+    (
+        sphBodyInteractionModel,
+        rigidBodyWall,
+        dictionary
+    );
+}
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::sphBodyInteractionModels::rigidBodyWall::calcCellWidths()
+{
+    const Vector<label>& solD = mesh_.solutionD();
+
+    cellWidth_.setSize(mesh_.nCells());
+
+    forAll(cellWidth_, celli)
+    {
+        const boundBox bb(mesh_.points(), mesh_.cellPoints()[celli], false);
+        const vector span(bb.span());
+
+        scalar w = GREAT;
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            if (solD[d] > 0)
+            {
+                w = min(w, span[d]);
+            }
+        }
+        cellWidth_[celli] = w;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::sphBodyInteractionModels::rigidBodyWall::rigidBodyWall
+(
+    const dictionary& subModels,
+    const fvMesh& mesh,
+    const scalar wallRestitution
+)
+:
+    sphBodyInteractionModel(typeName, subModels, mesh, wallRestitution),
+    skin_(0.01),
+    cellWidth_(),
+    bodies_()
+{
+    const dictionary* dictPtr =
+        subModels.findDict(word(typeName) + "Coeffs", keyType::LITERAL);
+
+    if (dictPtr)
+    {
+        const dictionary& dict = *dictPtr;
+
+        skin_ = dict.getOrDefault<scalar>("skin", skin_);
+        if (!(skin_ > 0 && skin_ < 0.5))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'skin' = " << skin_ << " must lie in (0, 0.5)"
+                << exit(FatalIOError);
+        }
+
+        for (const entry& e : dict)
+        {
+            if (!wordList({"restitution", "skin"}).found(e.keyword()))
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Unknown entry '" << e.keyword() << "'" << nl
+                    << "Valid entries: (restitution skin)"
+                    << exit(FatalIOError);
+            }
+        }
+    }
+
+    calcCellWidths();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::sphBodyInteractionModels::rigidBodyWall::correct()
+{
+    const HashTable<const rigidBody*> found(mesh_.lookupClass<rigidBody>());
+
+    if (found.empty())
+    {
+        FatalErrorInFunction
+            << "bodyInteractionModel " << typeName << " is selected but the"
+            << " mesh has no rigid body (a rigidBodyPenalisation fvOption"
+            << " in system/fvOptions)" << exit(FatalError);
+    }
+
+    const wordList names(found.sortedToc());
+    bodies_.setSize(names.size());
+    forAll(names, i)
+    {
+        bodies_[i] = found[names[i]];
+    }
+
+    solidFraction_.setSize(mesh_.nCells());
+    solidFraction_ = 0;
+
+    for (const rigidBody* b : bodies_)
+    {
+        solidFraction_ = max(solidFraction_, b->chi(b->trial()));
+    }
+    solidFraction_ = min(solidFraction_, scalar(1));
+}
+
+
+bool Foam::sphBodyInteractionModels::rigidBodyWall::contact
+(
+    const point& x,
+    const label celli,
+    contactInfo& info
+) const
+{
+    const scalar skin = skin_*cellWidth_[celli];
+
+    bool found = false;
+    scalar deepest = GREAT;
+
+    for (const rigidBody* b : bodies_)
+    {
+        const rigidBody::surfaceInfo s = b->nearestSurface(x, b->trial());
+
+        if (s.distance < skin && s.distance < deepest)
+        {
+            deepest = s.distance;
+            found = true;
+            info.target = s.surfacePoint + skin*s.normal;
+            info.normal = s.normal;
+            info.velocity = s.velocity;
+        }
+    }
+
+    return found;
+}
+
+
+bool Foam::sphBodyInteractionModels::rigidBodyWall::inside
+(
+    const point& x
+) const
+{
+    for (const rigidBody* b : bodies_)
+    {
+        if (b->inside(x, b->trial()))
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+
+// ************************************************************************* //
