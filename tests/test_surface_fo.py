@@ -124,30 +124,45 @@ def test_function_object_writes_every_write_time(splash):
     assert solver.output.count("hybridSurface surface write:") == len(TIMES)
 
 
+def ledger_volumes(output):
+    """Liquid volume (cells plus particles) of the volume ledger at the end
+    of every time step, by time name."""
+    volumes = {}
+    time = None
+    for line in output.splitlines():
+        match = re.match(r"Time = (\S+)$", line)
+        if match:
+            time = match.group(1)
+        match = re.match(
+            r"Volume ledger: cells = (\S+)\s+particles = (\S+)", line)
+        if match and time is not None:
+            volumes[time] = float(match.group(1)) + float(match.group(2))
+    return volumes
+
+
 def test_function_object_surface_closed(splash):
-    """2D case: every edge is shared by two oppositely oriented triangles
-    except on the empty front and back planes, where the surface ends (the
-    empty patches are not capped); with the particles present the surface
-    forms closed loops (capped by the planes it would be closed)."""
+    """2D case: the surface is capped on the empty front and back planes
+    as on the walls, so every edge is shared by two oppositely oriented
+    triangles, and it encloses the liquid of the volume ledger (cells plus
+    particles) to 1 %; caps lie on the planes."""
     case, solver, _ = splash
+    liquid = ledger_volumes(solver.output)
     for t in TIMES:
         points, triangles, _ = surface(case, "surface", t)
         edges, counts, flipped = open_edges(points, triangles)
+        bad, volume, area = mesh_checks(points.astype(float), triangles)
         zmin, zmax = points[:, 2].min(), points[:, 2].max()
         tol = 1e-6 * (zmax - zmin)
-        ez = points[edges][:, :, 2]
-        on_front = np.all(np.abs(ez - zmin) < tol, axis=1)
-        on_back = np.all(np.abs(ez - zmax) < tol, axis=1)
-        print(f"time {t}: {len(triangles)} triangles, {len(edges)} edges "
-              f"on the empty planes, flipped {flipped}")
-        assert flipped == 0
-        assert np.all(counts == 1)
-        assert np.all(on_front | on_back)
-        # the rims on the planes are closed loops: every rim point ends
-        # two rim edges, so a flat cap on each plane would close it
-        for rim in (edges[on_front], edges[on_back]):
-            _, degree = np.unique(rim, return_counts=True)
-            assert len(rim) > 0 and np.all(degree == 2)
+        tz = points[triangles][:, :, 2]
+        n_caps = int(np.sum(np.all(np.abs(tz - zmin) < tol, axis=1))
+                     + np.sum(np.all(np.abs(tz - zmax) < tol, axis=1)))
+        print(f"time {t}: {len(triangles)} triangles, {n_caps} on the "
+              f"empty planes, open edges {len(edges)}, flipped {flipped}, "
+              f"volume {volume:.7e} / liquid {liquid[t]:.7e} "
+              f"({volume / liquid[t] - 1:+.3%})")
+        assert len(edges) == 0 and flipped == 0 and bad == 0
+        assert n_caps > 0
+        assert volume == pytest.approx(liquid[t], rel=0.01)
 
 
 def reported(output):

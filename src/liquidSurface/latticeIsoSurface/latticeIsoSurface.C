@@ -18,7 +18,6 @@ License
 #include "foamVtkSurfaceWriter.H"
 #include "foamVtkOutput.H"
 #include "OFstream.H"
-#include "emptyPolyPatch.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -402,7 +401,7 @@ void Foam::latticeIsoSurface::closeBoundary
     forAll(patches, patchi)
     {
         const polyPatch& pp = patches[patchi];
-        if (pp.coupled() || isA<emptyPolyPatch>(pp))
+        if (pp.coupled())
         {
             continue;
         }
@@ -557,7 +556,7 @@ void Foam::latticeIsoSurface::closeBoundary
             continue;
         }
         const polyPatch& pp = patches[patches.whichPatch(facei)];
-        if (pp.coupled() || isA<emptyPolyPatch>(pp))
+        if (pp.coupled())
         {
             continue;
         }

@@ -40,7 +40,8 @@ Description
     outside, moved down by 1e-10 to avoid zero-length cuts.
 
     Closing (optional): where the liquid touches a wall or other boundary
-    patch (not empty, not coupled), each boundary triangle of the lattice
+    patch (also the empty front and back planes of a 2D case; not coupled
+    patches), each boundary triangle of the lattice
     (the same triangles as the tetrahedra's faces there) contributes its
     part above the iso-value, sharing the surface's crossing points, and
     unrefined liquid cells contribute their boundary faces (fanned to the
@@ -96,7 +97,7 @@ class latticeIsoSurface
 
     // Private Member Functions
 
-        //- Cap the surface on the boundary patches (not empty or coupled)
+        //- Cap the surface on the boundary patches (not coupled ones)
         //  where the liquid meets them
         void closeBoundary
         (
