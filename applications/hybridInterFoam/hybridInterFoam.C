@@ -24,6 +24,10 @@ Description
     inflow and outflow through the boundary, drift since the start), written
     to postProcessing/volumeLedger/<startTime>/volumeLedger.dat.
 
+    A time directory is marked (\c .writing) while it is written, and a run
+    does not start from one that still holds the mark (timeWriteGuard.H):
+    a run killed while writing restarts from the latest complete time.
+
 Usage
     \verbatim
     blockMesh && hybridInterFoam
@@ -48,6 +52,7 @@ Usage
 #include "sphCoupling.H"
 #include "volumeLedger.H"
 #include "solverTimers.H"
+#include "timeWriteGuard.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -65,6 +70,7 @@ int main(int argc, char *argv[])
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
     #include "createTime.H"
+    timeWriteGuard::checkStart(runTime);
     #include "createDynamicFvMesh.H"
     #include "initContinuityErrs.H"
     #include "createDyMControls.H"
@@ -84,15 +90,20 @@ int main(int argc, char *argv[])
     }
 
     solverTimers timers(runTime);
+    timeWriteGuard writeGuard(runTime);
 
     // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
     Info<< "\nStarting time loop\n" << endl;
 
     while (true)
     {
-        // Function objects run inside Time::run()
+        // Function objects run inside Time::run(); at a write time they
+        // write their state into the time directory there
         timers.start(solverTimers::FUNCTIONS);
-        if (!runTime.run())
+        const bool running = runTime.run();
+        writeGuard.close();
+
+        if (!running)
         {
             break;
         }
@@ -187,6 +198,8 @@ int main(int argc, char *argv[])
         #include "sphCloudEvolve.H"
         timers.stop();
 
+        // A write time's directory is marked incomplete until all is in it
+        writeGuard.open();
         ledger.update(particleVolume, particleOutflow);
 
         timers.start(solverTimers::IO);
