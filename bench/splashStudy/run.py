@@ -1,0 +1,551 @@
+#!/usr/bin/env python3
+"""Splash study: run time against error of stock interFoam and
+hybridInterFoam on a 2D ball of water thrown into a tank, at several grid
+resolutions, against the finest interFoam run as the reference.
+
+The scene (bench/README.md, "splashStudy"): a tank 0.2 m wide and 0.3 m
+tall (the 2:3 of the report's 32 x 48 sphere scene), water 0.125 m deep,
+a circle of water of radius 0.02 m centred 0.025 m above the surface at
+x = 0.1 m, falling at 3 m/s; one cell deep (0.025 m, empty front and
+back), the numerics of tests/cases/dropSplash2D.  Grids are n x 3n/2
+cells (n = 16, 32, 64, 128; the reference 256 x 384), so every grid's
+cells nest in the reference's.  The initial volume fractions are the
+exact area fractions of the circle and the pool (sub-sampled 32 x 32 per
+cell), the same liquid volume on every grid.
+
+Every run's liquid at every written time is put on the reference lattice
+as a fraction F: the grid's alpha.water in the lattice cells each grid
+cell covers, plus (hybrid) each particle as a square of its own volume
+centred on it, area-weighted, F clipped to [0, 1].  The liquid region is
+F >= 0.5.  Measures per time: the liquid volume above the settled level
+(pool + ball), the highest liquid point, the horizontal reach of the
+splash (liquid higher than half a radius above that level), and the
+symmetric difference of the liquid region against the reference's; the
+error of a run is the time mean of the first three's differences from the
+reference, and of the fourth, each scaled by the ball's (area or radius).
+
+    . etc/bashrc && build/venv/bin/python bench/splashStudy/run.py \\
+        [--resolutions 16 32 64 128] [--reference 128] [--end-time 0.08] \\
+        [--write-interval 0.004] [--gamma 0.25] [--results DIR] [--summary-only]
+"""
+
+import argparse
+import csv
+import datetime
+import hashlib
+import math
+import os
+import platform
+import re
+import shutil
+import subprocess
+import tempfile
+import time
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+from foamlib import FoamCase, FoamFieldFile, FoamFile
+
+PROJECT = Path(__file__).resolve().parents[2]
+BASE_CASE = PROJECT / "tests" / "cases" / "dropSplash2D"
+
+WIDTH, HEIGHT, DEPTH = 0.2, 0.3, 0.025     # tank (m), one cell deep
+POOL = 0.125                                # water depth (m)
+RADIUS = 0.02                               # ball radius (m)
+CENTRE = (0.1, POOL + RADIUS + 0.005)       # ball centre (m)
+SPEED = 3.0                                 # downward (m/s)
+SPACING = 0.5                               # particle side / cell side
+H_OVER_SPACING = 1.2                        # SPH h / particle side
+AREA = math.pi * RADIUS**2
+LEVEL = POOL + AREA / WIDTH                 # settled level, ball merged
+SPLASH_ABOVE = 0.5 * RADIUS                 # reach: liquid this far above
+LATTICE = 256                               # measuring lattice, across
+
+SOLVERS = {
+    "interFoam": Path("/usr/bin/interFoam"),
+    "hybridInterFoam": PROJECT / "build" / "bin" / "hybridInterFoam",
+}
+MEASURES = ("above", "top", "reach", "symdiff")
+
+RUN_FIELDS = [
+    "solver", "nx", "ny", "cells", "time_steps", "wall_s", "cpu_s",
+    "particles_max", "seeded", "gamma", "end_time", "write_interval", "date",
+    "commit", "host_nproc", "cpu_model", "load_avg", "build_sha256",
+]
+
+
+def run_measured(args, cwd, log_name, lib_path):
+    """Wall-clock seconds and CPU seconds (user + system) of one command,
+    run with nice 10."""
+    env = dict(os.environ, LD_LIBRARY_PATH=lib_path)
+    with open(Path(cwd) / log_name, "w") as log:
+        start = time.perf_counter()
+        proc = subprocess.Popen(
+            [str(a) for a in args], cwd=cwd, stdout=log,
+            stderr=subprocess.STDOUT, env=env,
+            preexec_fn=lambda: os.nice(10))
+        _, status, usage = os.wait4(proc.pid, 0)
+        seconds = time.perf_counter() - start
+    if os.waitstatus_to_exitcode(status) != 0:
+        raise SystemExit(f"{args[0]} failed in {cwd} (see {log_name})")
+    return seconds, usage.ru_utime + usage.ru_stime
+
+
+def fractions(nx, ny, sub=32):
+    """Exact-to-1/sub^2 liquid area fractions of pool + ball per cell, in
+    blockMesh's cell order (x fastest), and the cells touching the ball."""
+    dx, dy = WIDTH / nx, HEIGHT / ny
+    s = (np.arange(sub) + 0.5) / sub
+    x = (np.arange(nx)[:, None] + s[None, :]).ravel() * dx
+    y = (np.arange(ny)[:, None] + s[None, :]).ravel() * dy
+    X, Y = np.meshgrid(x, y)                 # (ny*sub, nx*sub)
+    ball = (X - CENTRE[0])**2 + (Y - CENTRE[1])**2 < RADIUS**2
+    wet = ball | (Y < POOL)
+    f = wet.reshape(ny, sub, nx, sub).mean(axis=(1, 3)).ravel()
+    b = ball.reshape(ny, sub, nx, sub).any(axis=(1, 3)).ravel()
+    return f, b
+
+
+def set_field(path, values):
+    field = FoamFieldFile(path)
+    field.internal_field = values
+
+
+def make_case(root, nx, gamma, spacing=SPACING):
+    """The scene on an nx x 3nx/2 grid, meshed and initialised."""
+    ny = 3 * nx // 2
+    case = Path(root) / f"splash_{nx}"
+    shutil.copytree(BASE_CASE, case)
+    shutil.copytree(case / "0.orig", case / "0")
+    mesh = case / "system" / "blockMeshDict"
+    text = mesh.read_text()
+    for old, new in (("scale   0.2;", "scale   1;"),
+                     ("(40 40 1)", f"({nx} {ny} 1)")):
+        if text.count(old) != 1:
+            raise SystemExit(f"{mesh}: expected one '{old}'")
+        text = text.replace(old, new)
+    mesh.write_text(text)
+    bmd = FoamFile(mesh)
+    bmd["vertices"] = [
+        [0, 0, 0], [WIDTH, 0, 0], [WIDTH, HEIGHT, 0], [0, HEIGHT, 0],
+        [0, 0, DEPTH], [WIDTH, 0, DEPTH], [WIDTH, HEIGHT, DEPTH],
+        [0, HEIGHT, DEPTH]]
+    (case / "system" / "setFieldsDict").unlink()
+    dx = WIDTH / nx
+    props = FoamFile(case / "constant" / "sphCloudProperties")
+    coeffs = props["subModels"]["underResolvedCellCoeffs"]
+    del coeffs["particleSpacing"]
+    coeffs["particleVolume"] = (spacing * dx)**2 * DEPTH
+    coeffs["gamma"] = gamma
+    props["subModels"]["underResolvedCellCoeffs"] = coeffs
+    props["subModels"]["sphDynamics"]["h"] = H_OVER_SPACING * spacing * dx
+    # The speed of sound follows the fastest flow (Mach 0.1)
+    props["subModels"]["sphDynamics"]["Uref"] = 2 * SPEED
+    subprocess.run(["blockMesh"], cwd=case, check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+    f, ball = fractions(nx, ny)
+    set_field(case / "0" / "alpha.water", f)
+    u = np.zeros((len(f), 3))
+    u[ball, 1] = -SPEED
+    set_field(case / "0" / "U", u)
+    return case
+
+
+def read_particles(case, t):
+    """Positions (n, 3) and volumes (n,) of the cloud written at time t,
+    by foamToVTK's ASCII PolyData (single precision)."""
+    out = Path(case) / "VTK"
+    shutil.rmtree(out, ignore_errors=True)
+    subprocess.run(["foamToVTK", "-no-internal", "-no-boundary", "-ascii",
+                    "-time", str(t)], cwd=case, check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+    files = list((out / "lagrangian").rglob("*.vtp")) \
+        if (out / "lagrangian").is_dir() else []
+    pts, vol = [np.zeros((0, 3))], [np.zeros(0)]
+    for vtp in files:
+        root = ET.parse(vtp).getroot()
+        for array in root.iter("DataArray"):
+            data = np.array((array.text or "").split(), dtype=float)
+            if array.get("Name") == "Points":
+                pts.append(data.reshape(-1, 3))
+            elif array.get("Name") == "volume":
+                vol.append(data)
+    pts, vol = np.concatenate(pts), np.concatenate(vol)
+    if len(pts) != len(vol):
+        raise SystemExit(f"{case} t={t}: {len(pts)} particle positions, "
+                         f"{len(vol)} volumes")
+    return pts, vol
+
+
+def lattice(alpha, nx, pts=None, vol=None):
+    """The liquid fraction F on the measuring lattice."""
+    nref = LATTICE
+    ny, nyref = 3 * nx // 2, 3 * nref // 2
+    k = nref // nx
+    F = np.repeat(np.repeat(alpha.reshape(ny, nx), k, axis=0), k, axis=1)
+    if pts is not None and len(pts):
+        d = WIDTH / nref
+        for (px, py, _), v in zip(pts, vol):
+            half = 0.5 * math.sqrt(v / DEPTH)
+            i0, i1 = (max(int((px - half) / d), 0),
+                      min(int((px + half) / d), nref - 1))
+            j0, j1 = (max(int((py - half) / d), 0),
+                      min(int((py + half) / d), nyref - 1))
+            for j in range(j0, j1 + 1):
+                oy = min(py + half, (j + 1) * d) - max(py - half, j * d)
+                if oy <= 0:
+                    continue
+                for i in range(i0, i1 + 1):
+                    ox = min(px + half, (i + 1) * d) - max(px - half, i * d)
+                    if ox > 0:
+                        F[j, i] += ox * oy / (d * d)
+    return np.clip(F, 0, 1)
+
+
+def measures(F):
+    """(volume above LEVEL per unit depth, highest liquid point, reach,
+    liquid mask) of a reference-lattice fraction field."""
+    nyref, nref = F.shape
+    d = WIDTH / nref
+    yc = (np.arange(nyref) + 0.5) * d
+    xc = (np.arange(nref) + 0.5) * d
+    above = float(F[yc > LEVEL].sum() * d * d)
+    liquid = F >= 0.5
+    rows = np.flatnonzero(liquid.any(axis=1))
+    top = float(yc[rows[-1]] + 0.5 * d) if len(rows) else 0.0
+    high = liquid & (yc[:, None] > LEVEL + SPLASH_ABOVE)
+    cols = np.flatnonzero(high.any(axis=0))
+    reach = float(np.abs(xc[cols] - CENTRE[0]).max() + 0.5 * d) \
+        if len(cols) else 0.0
+    return above, top, reach, liquid
+
+
+def post_process(case, solver, nx):
+    """{time: (above, top, reach, liquid mask)} for every written time."""
+    out = {}
+    hybrid = solver == "hybridInterFoam"
+    for step in FoamCase(case):
+        alpha = np.asarray(step["alpha.water"].internal_field, dtype=float)
+        if alpha.ndim == 0:
+            alpha = np.full(nx * 3 * nx // 2, float(alpha))
+        pts = vol = None
+        if hybrid and (Path(case) / step.name / "lagrangian").is_dir():
+            pts, vol = read_particles(case, step.name)
+        out[round(step.time, 9)] = measures(lattice(alpha, nx, pts, vol))
+    return out
+
+
+def machine():
+    model = platform.processor()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    try:
+        commit = subprocess.run(
+            ["git", "rev-parse", "--short", "HEAD"], cwd=PROJECT,
+            capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        commit = "unknown"
+    return os.cpu_count(), model, commit
+
+
+def snapshot(solver, folder):
+    """Copy of the solver and the project libraries it links, so that one
+    invocation uses one build while others rebuild build/; the executable,
+    its LD_LIBRARY_PATH and the first 12 hex digits of their sha256."""
+    exe = SOLVERS[solver]
+    if solver == "interFoam":
+        digest = hashlib.sha256(exe.read_bytes()).hexdigest()[:12]
+        return exe, os.environ.get("LD_LIBRARY_PATH", ""), digest
+    # The project libraries beside the executable's bin/ (build/lib)
+    user_lib = exe.resolve().parent.parent / "lib"
+    path = f"{user_lib}:{os.environ.get('LD_LIBRARY_PATH', '')}"
+    (folder / "bin").mkdir(parents=True)
+    (folder / "lib").mkdir()
+    copied = [Path(shutil.copy2(exe, folder / "bin"))]
+    ldd = subprocess.run(["ldd", str(exe)], capture_output=True, text=True,
+                         check=True, env=dict(os.environ,
+                                              LD_LIBRARY_PATH=path)).stdout
+    for line in ldd.splitlines():
+        parts = line.split("=>")
+        if len(parts) == 2 and parts[1].strip().startswith(str(user_lib)):
+            lib = Path(parts[1].split()[0])
+            copied.append(Path(shutil.copy2(lib, folder / "lib")))
+    sha = hashlib.sha256()
+    for f in copied:
+        sha.update(f.read_bytes())
+    path = f"{folder / 'lib'}:{os.environ.get('LD_LIBRARY_PATH', '')}"
+    return copied[0], path, sha.hexdigest()[:12]
+
+
+def series_path(results, solver, nx):
+    return results / f"series_{solver}_{nx}.csv"
+
+
+def mask_path(results, solver, nx):
+    return results / "masks" / f"{solver}_{nx}.npz"
+
+
+def save(results, solver, nx, data):
+    times = sorted(data)
+    with open(series_path(results, solver, nx), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["t", "above_m2", "top_m", "reach_m"])
+        for t in times:
+            w.writerow([f"{t:.6g}"] + [f"{v:.6g}" for v in data[t][:3]])
+    (results / "masks").mkdir(exist_ok=True)
+    np.savez_compressed(mask_path(results, solver, nx),
+                        times=np.array(times),
+                        masks=np.array([data[t][3] for t in times]))
+
+
+def load(results, solver, nx):
+    s = np.loadtxt(series_path(results, solver, nx), delimiter=",",
+                   skiprows=1, ndmin=2)
+    m = np.load(mask_path(results, solver, nx))
+    return s, m["masks"]
+
+
+def merge_runs(results, new_rows):
+    path = results / "runs.csv"
+    rows = {}
+    if path.exists():
+        with open(path) as f:
+            for r in csv.DictReader(f):
+                rows[(r["solver"], int(r["nx"]))] = r
+    for r in new_rows:
+        rows[(r["solver"], int(r["nx"]))] = r
+    rank = {s: i for i, s in enumerate(SOLVERS)}
+    ordered = [rows[k] for k in sorted(
+        rows, key=lambda k: (k[1], rank.get(k[0], len(rank))))]
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=RUN_FIELDS)
+        w.writeheader()
+        for r in ordered:
+            w.writerow({k: r.get(k, "") for k in RUN_FIELDS})
+    return ordered
+
+
+def summarise(results, runs, nref):
+    """Errors of every run against the reference (interFoam at nref):
+    summary.csv and table.md."""
+    ref_s, ref_m = load(results, "interFoam", nref)
+    d = WIDTH / LATTICE
+    summary = []
+    for r in runs:
+        nx = int(r["nx"])
+        s, m = load(results, r["solver"], nx)
+        if s.shape != ref_s.shape or not np.allclose(s[:, 0], ref_s[:, 0]):
+            raise SystemExit(f"{r['solver']} {nx}: written times differ "
+                             "from the reference's")
+        row = {k: r[k] for k in ("solver", "nx", "ny", "cells",
+                                 "time_steps", "cpu_s", "wall_s",
+                                 "particles_max")}
+        row["above"] = float(np.mean(np.abs(s[:, 1] - ref_s[:, 1]))) / AREA
+        row["top"] = float(np.mean(np.abs(s[:, 2] - ref_s[:, 2]))) / RADIUS
+        row["reach"] = float(np.mean(np.abs(s[:, 3] - ref_s[:, 3]))) \
+            / RADIUS
+        row["symdiff"] = float(np.mean(
+            (m ^ ref_m).sum(axis=(1, 2)))) * d * d / AREA
+        summary.append(row)
+
+    with open(results / "summary.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(summary[0]))
+        w.writeheader()
+        for row in summary:
+            w.writerow({k: (f"{v:.4f}" if isinstance(v, float) else v)
+                        for k, v in row.items()})
+    lines = [
+        "| solver | grid | cells | steps | CPU s | wall s | particles max "
+        "| above / A | top / r | reach / r | sym. diff. / A |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+    ]
+    for row in summary:
+        lines.append(
+            f"| {row['solver']} | {row['nx']} x {row['ny']} | {row['cells']} "
+            f"| {row['time_steps']} | {float(row['cpu_s']):.1f} "
+            f"| {float(row['wall_s']):.1f} | {row['particles_max']} "
+            + " ".join(f"| {row[k]:.3f}" for k in MEASURES) + " |")
+    (results / "table.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    return summary
+
+
+def target(summary, base, nref):
+    """The target of the study, measure by measure: hybrid on the base grid
+    against interFoam on the grid twice as fine."""
+    get = {(r["solver"], int(r["nx"])): r for r in summary}
+    hyb, fine = get.get(("hybridInterFoam", base)), \
+        get.get(("interFoam", 2 * base))
+    if hyb is None or fine is None:
+        return "target: runs missing"
+    ratio = float(hyb["cpu_s"]) / float(fine["cpu_s"])
+    lines = [f"hybrid {base} against interFoam {2 * base}: CPU ratio "
+             f"{ratio:.3f} (target <= 0.25: "
+             f"{'met' if ratio <= 0.25 else 'missed'})"]
+    for k in MEASURES:
+        ok = hyb[k] <= fine[k]
+        lines.append(f"  {k}: hybrid {hyb[k]:.3f}, interFoam {fine[k]:.3f}"
+                     f" ({'met' if ok else 'missed'})")
+    return "\n".join(lines)
+
+
+def plot(results, summary, nref):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    titles = {"above": "liquid volume above the level / A",
+              "top": "highest liquid point / r",
+              "reach": "splash reach / r",
+              "symdiff": "symmetric difference / A"}
+    fig, axes = plt.subplots(1, 4, figsize=(14, 3.4))
+    for ax, k in zip(axes, MEASURES):
+        for solver, marker, colour in zip(SOLVERS, "os", ("C0", "C3")):
+            rows = [r for r in summary if r["solver"] == solver
+                    and not (solver == "interFoam" and int(r["nx"]) == nref)]
+            ax.plot([float(r["cpu_s"]) for r in rows], [r[k] for r in rows],
+                    "-", marker=marker, color=colour, label=solver)
+            for r in rows:
+                ax.annotate(r["nx"], (float(r["cpu_s"]), r[k]),
+                            textcoords="offset points", xytext=(3, 3),
+                            fontsize=7, color=colour)
+        ax.set_xscale("log")
+        ax.set_xlabel("CPU time (s)")
+        ax.set_title(titles[k], fontsize=9)
+        ax.grid(alpha=0.3, which="both")
+    axes[0].set_ylabel("mean error against the reference")
+    axes[0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(results / "error_vs_cpu.png", dpi=80)
+    plt.close(fig)
+
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.2))
+    for ax, col, title in zip(axes, (1, 2, 3),
+                              ("volume above the level (m^2)",
+                               "highest liquid point (m)",
+                               "splash reach (m)")):
+        for r in summary:
+            s, _ = load(results, r["solver"], int(r["nx"]))
+            style = "-" if r["solver"] == "hybridInterFoam" else "--"
+            lw = 2 if int(r["nx"]) == nref else 1
+            ax.plot(s[:, 0], s[:, col], style, lw=lw,
+                    label=f"{r['solver']} {r['nx']}")
+        ax.set_xlabel("t (s)")
+        ax.set_title(title, fontsize=9)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(results / "series.png", dpi=80)
+    plt.close(fig)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--resolutions", type=int, nargs="+",
+                        default=[16, 32, 64, 128],
+                        help="cells across the tank")
+    parser.add_argument("--reference", type=int, default=128,
+                        help="cells across the tank, interFoam only")
+    parser.add_argument("--base", type=int, default=32,
+                        help="the base grid of the target")
+    parser.add_argument("--solvers", nargs="+", default=list(SOLVERS),
+                        choices=list(SOLVERS))
+    parser.add_argument("--end-time", type=float, default=0.08)
+    parser.add_argument("--write-interval", type=float, default=0.004)
+    parser.add_argument("--results", type=Path,
+                        default=Path(__file__).resolve().parent / "results")
+    parser.add_argument("--hybrid", type=Path, default=SOLVERS[
+        "hybridInterFoam"], help="the hybridInterFoam executable (its "
+        "project libraries in ../lib)")
+    parser.add_argument("--gamma", type=float, default=0.25,
+                        help="the hybrid's seeding threshold")
+    parser.add_argument("--summary-only", action="store_true")
+    opts = parser.parse_args()
+
+    results = opts.results.resolve()
+    results.mkdir(parents=True, exist_ok=True)
+    SOLVERS["hybridInterFoam"] = opts.hybrid
+    nproc, model, commit = machine()
+    nref = opts.reference
+    for n in opts.resolutions:
+        if n > LATTICE or LATTICE % n:
+            raise SystemExit(f"resolution {n} does not divide {LATTICE}")
+
+    runs = [(nref, "interFoam")] if nref not in opts.resolutions \
+        and "interFoam" in opts.solvers else []
+    for k, n in enumerate(opts.resolutions):
+        order = opts.solvers if k % 2 == 0 else opts.solvers[::-1]
+        runs += [(n, s) for s in order]
+
+    new_rows = []
+    builds_dir = tempfile.TemporaryDirectory(prefix="splashStudyBuild")
+    builds = {}
+    if not opts.summary_only:
+        for solver in set(s for _, s in runs):
+            builds[solver] = snapshot(solver, Path(builds_dir.name) / solver)
+            print(f"{solver}: build {builds[solver][2]}", flush=True)
+        for n, solver in runs:
+            with tempfile.TemporaryDirectory(prefix="splashStudy") as tmp:
+                case = make_case(tmp, n, opts.gamma)
+                control = FoamCase(case).control_dict
+                control["application"] = solver
+                control["endTime"] = opts.end_time
+                control["writeInterval"] = opts.write_interval
+                control["writeFormat"] = "binary"
+                if solver == "interFoam":
+                    (case / "constant" / "sphCloudProperties").unlink()
+                exe, lib_path, digest = builds[solver]
+                load_avg = os.getloadavg()[0]
+                wall, cpu = run_measured([exe], case, f"log.{solver}",
+                                         lib_path)
+                log = (case / f"log.{solver}").read_text()
+                logs = results / "logs"
+                logs.mkdir(exist_ok=True)
+                shutil.copy(case / f"log.{solver}",
+                            logs / f"log.{solver}_{n}")
+                steps = sum(1 for line in log.splitlines()
+                            if line.startswith("Time = "))
+                counts = [int(w.split("=")[1].split()[0]) for w in
+                          log.splitlines()
+                          if w.startswith("Cloud sphCloud: particles =")]
+                seeded = sum(int(k) for k in re.findall(
+                    r"^Cloud sphCloud: .* seeded = (\d+)", log, flags=re.M))
+                data = post_process(case, solver, n)
+                save(results, solver, n, data)
+                row = {
+                    "solver": solver, "nx": n, "ny": 3 * n // 2,
+                    "cells": 3 * n * n // 2, "time_steps": steps,
+                    "wall_s": f"{wall:.2f}", "cpu_s": f"{cpu:.2f}",
+                    "particles_max": max(counts) if counts else 0,
+                    "seeded": seeded, "end_time": opts.end_time,
+                    "gamma": opts.gamma if solver != "interFoam" else "",
+                    "write_interval": opts.write_interval,
+                    "date": datetime.datetime.utcnow().strftime(
+                        "%Y-%m-%d %H:%M UTC"),
+                    "commit": commit, "host_nproc": nproc,
+                    "cpu_model": model, "load_avg": f"{load_avg:.1f}",
+                    "build_sha256": digest,
+                }
+                new_rows.append(row)
+                merge_runs(results, new_rows)
+                print(f"{solver:16s} {n:4d} x {3 * n // 2:4d} {steps:6d} "
+                      f"steps {wall:8.1f} s wall {cpu:8.1f} s cpu "
+                      f"{row['particles_max']} particles", flush=True)
+    builds_dir.cleanup()
+    runs = merge_runs(results, new_rows)
+    summary = summarise(results, runs, nref)
+    plot(results, summary, nref)
+    text = target(summary, opts.base, nref)
+    (results / "target.txt").write_text(text + "\n")
+    print(text)
+    print(f"results in {results}")
+
+
+if __name__ == "__main__":
+    main()
