@@ -181,6 +181,29 @@ def test_particles_seeded(jet):
     )
 
 
+def test_cloud_outflow_written_for_restarts(jet):
+    """Each write time keeps the cloud's cumulative outflow (volume and
+    count of the particles that left through open patches) in
+    uniform/lagrangian/sphCloud/outflow, so that a restart continues it;
+    the volume is the ledger's particleOutflow at that time."""
+    ledger = read_ledger(jet)
+    times = sorted(
+        (d for d in jet.iterdir()
+         if (d / "uniform" / "lagrangian" / "sphCloud").is_dir()),
+        key=lambda d: float(d.name),
+    )
+    assert len(times) >= 2
+    for d in times:
+        outflow = FoamFile(d / "uniform" / "lagrangian" / "sphCloud"
+                           / "outflow")
+        assert outflow["particles"] >= 0
+        i = int(np.argmin(np.abs(ledger["time"] - float(d.name))))
+        assert ledger["time"][i] == pytest.approx(float(d.name))
+        assert float(outflow["volume"]) == pytest.approx(
+            ledger["particleOutflow"][i], rel=1e-12, abs=1e-300
+        )
+
+
 def test_alpha_bounded(jet):
     """MULES with three alpha sub-cycles keeps alpha within [0, 1] to 1e-6
     although seeding empties surface cells at once."""

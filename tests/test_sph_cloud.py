@@ -58,6 +58,7 @@ def check_parcel_io(out, vtk=True):
     assert number(out, "left through open patch") == number(
         out, "expected to leave"
     ) == n / 2
+    assert number(out, "outflow after restart") == n / 2
     assert number(out, "remaining") == n / 2
     assert number(out, "volume conservation error") < 1e-12
     assert number(out, "wrong reflected velocity") == 0

@@ -26,6 +26,7 @@ Description
       the bottom wall with the restitution coefficient; total volume plus
       outflow is conserved, particles keep their fields across processor
       patches, every particle is in a cell that contains its position;
+      the outflow totals written with the cloud are read back;
     - unless -noVTK (and in serial), runs foamToVTK (v1912 converts clouds
       by default; its option is -no-lagrangian) and checks that the .vtp
       file holds every particle and every field.
@@ -278,6 +279,21 @@ int main(int argc, char *argv[])
         check(nBadU == 0, "wall reflection with restitution");
         check(nBadFields == 0, "fields kept while tracking");
         check(nBadCell == 0, "particles inside their cells");
+
+        // The outflow totals are written with the particles and read back
+        // by a cloud constructed at the same time (a restart)
+        cloud.write();
+        const sphCloud restarted(mesh, "trackCloud");
+        Info<< "outflow after restart     " << restarted.nOutflow() << " "
+            << restarted.outflowVolume() << nl << endl;
+        check
+        (
+            restarted.nOutflow() == cloud.nOutflow()
+         && restarted.nParticles() == n1
+         && mag(restarted.outflowVolume() - cloud.outflowVolume())
+         <= 1e-12*cloud.outflowVolume(),
+            "outflow totals continue after a restart"
+        );
     }
 
     // 3. foamToVTK on the written cloud.  v1912's foamToVTK converts the

@@ -300,10 +300,13 @@ void Foam::sphCloud::writeFields() const
 {
     Cloud<sphParcel>::writeFields();
 
-    // Totals over all processors: every processor writes the same values
+    // Totals over all processors: every processor writes the same values,
+    // at full precision whatever controlDict's writePrecision (a restart
+    // continues the sums from them)
     IOdictionary dict(outflowIO());
     dict.add("volume", outflowVolume_);
     dict.add("particles", nOutflow_);
+    const unsigned int oldPrecision = IOstream::defaultPrecision(17);
     dict.regIOobject::writeObject
     (
         IOstream::ASCII,
@@ -311,6 +314,7 @@ void Foam::sphCloud::writeFields() const
         time().writeCompression(),
         true
     );
+    IOstream::defaultPrecision(oldPrecision);
 }
 
 
