@@ -303,6 +303,26 @@ def read_vtp(path):
     return points, conn.reshape(-1, 3)
 
 
+def read_vti(path):
+    """Origin, spacing, the point values (array indexed [z, y, x]) and the
+    valid-point mask of a VTK XML ImageData file (inline base64)."""
+    root = ET.parse(path).getroot()
+    assert root.get("type") == "ImageData"
+    image = root.find("ImageData")
+    extent = [int(v) for v in image.get("WholeExtent").split()]
+    origin = np.array([float(v) for v in image.get("Origin").split()])
+    spacing = np.array([float(v) for v in image.get("Spacing").split()])
+    shape = [extent[5] + 1, extent[3] + 1, extent[1] + 1]
+    arrays = {}
+    for a in image.findall("Piece/PointData/DataArray"):
+        raw = base64.b64decode(a.text.strip())
+        nbytes = int(np.frombuffer(raw[:8], dtype="<u8")[0])
+        dtype = {"Float32": "<f4", "UInt8": "u1"}[a.get("type")]
+        arrays[a.get("Name")] = np.frombuffer(
+            raw[8:8 + nbytes], dtype=dtype).reshape(shape)
+    return origin, spacing, arrays["fraction"], arrays["vtkValidPointMask"]
+
+
 @pytest.fixture
 def surface_case(tmp_path):
     """A 16^3 cube with the half-and-half sphere at times 0 and 0.5 and the
@@ -334,7 +354,7 @@ def test_utility_writes_every_time(surface_case):
     (case / "system/hybridSurfaceDict").write_text(
         FOAM_HEADER.format("hybridSurfaceDict")
         + "field alpha.water;\nrefinement 2;\nisoValue 0.5;\n"
-        "cloud sphCloud;\nwriteLattice true;\n"
+        "cloud sphCloud;\nwriteLattice true;\nwriteImage true;\n"
     )
     result = run(["hybridSurface"], cwd=case)
     assert "particles              : 0" in result.output  # time 1
@@ -370,6 +390,21 @@ def test_utility_writes_every_time(surface_case):
         if t == "1":
             assert np.all(lattice.point_data["particleFraction"] == 0)
 
+        # the lattice as ImageData: every lattice node is an image point
+        # (uniform mesh) carrying the node's value
+        origin, spacing, values, valid = read_vti(
+            out / t / "hybridSurfaceLattice.vti")
+        assert np.all(valid == 1)
+        assert values.min() >= 0 and values.max() <= 1
+        index = (lattice.points - origin) / spacing
+        assert np.allclose(index, np.round(index), atol=1e-3)
+        index = np.round(index).astype(int)
+        assert index.min() == 0
+        assert np.all(index < values.shape[::-1])
+        image = values[index[:, 2], index[:, 1], index[:, 0]]
+        assert np.allclose(image, fraction, atol=1e-6)
+        assert np.allclose(spacing, 1 / 32)
+
         points, polys = read_vtp(out / t / "hybridSurface.vtp")
         assert np.allclose(points, surface.points, atol=1e-6)
         assert np.array_equal(polys, triangles)
@@ -392,8 +427,11 @@ def test_utility_writes_every_time(surface_case):
         ("field alpha.oil;\n", r"Entry 'field'.*alpha\.oil"),
         ("refinement 0;\n", r"Entry 'refinement' is 0"),
         ("isoValue 1.5;\n", r"Entry 'isoValue' is 1\.5"),
+        ("writeImage true;\nimageMaxPoints 0;\n",
+         r"Entry 'imageMaxPoints' is 0"),
     ],
-    ids=["unknown field", "refinement below 1", "isoValue outside (0, 1)"],
+    ids=["unknown field", "refinement below 1", "isoValue outside (0, 1)",
+         "imageMaxPoints below 1"],
 )
 def test_utility_bad_settings(surface_case, settings, message):
     """Bad entries: an OpenFOAM fatal IO error naming the entry and the

@@ -49,6 +49,7 @@ Usage
     matchVolume     true;
     closeBoundary   true;   // capped where the liquid meets walls
     writeLattice    false;  // also <time>/hybridSurfaceLattice.vtu
+    writeImage      false;  // also <time>/hybridSurfaceLattice.vti
     \endverbatim
     See liquidSurface.H for the entries; writeLattice writes the fine cubes
     with their fractions (combined, grid, particles) as .vtu.

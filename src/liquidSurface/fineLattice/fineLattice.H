@@ -231,17 +231,6 @@ private:
         //- Build nodes (ids, positions, dual volumes) of the active cells
         void buildNodes();
 
-        //- Trilinear sample of a node field at local coordinates of the
-        //  refined cell ci
-        scalar sample
-        (
-            const label ci,
-            const scalarField& f,
-            const scalar x,
-            const scalar y,
-            const scalar z
-        ) const;
-
         //- Set the centre nodes of the non-hex cells to cell values
         void setCentres(const scalarField& cellValues, scalarField& f) const;
 
@@ -393,6 +382,17 @@ public:
             {
                 return cellNodes_[i][a + (r_ + 1)*(b + (r_ + 1)*c)];
             }
+
+            //- Trilinear sample of a node field at local coordinates
+            //  (each in [0, 1]) of the refined cell ci
+            scalar sample
+            (
+                const label ci,
+                const scalarField& f,
+                const scalar x,
+                const scalar y,
+                const scalar z
+            ) const;
 
             //- Sum of the particle fractions times node volumes (and the
             //  particle volume kept by non-hex cells)

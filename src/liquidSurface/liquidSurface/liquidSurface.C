@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "liquidSurface.H"
+#include "latticeImage.H"
 #include "passiveParticleCloud.H"
 #include "IOField.H"
 #include "OFstream.H"
@@ -33,9 +34,12 @@ Foam::liquidSurface::liquidSurface
     kernelScale_(dict.getOrDefault<scalar>("kernelScale", 2.5)),
     matchVolume_(dict.getOrDefault<bool>("matchVolume", true)),
     closeBoundary_(dict.getOrDefault<bool>("closeBoundary", true)),
+    writeImage_(dict.getOrDefault<bool>("writeImage", false)),
+    imageMaxPoints_(dict.getOrDefault<label>("imageMaxPoints", 10000000)),
     lattice_(),
     surface_(),
-    fraction_()
+    fraction_(),
+    cellFraction_()
 {
     if (refinement_ < 1)
     {
@@ -49,6 +53,12 @@ Foam::liquidSurface::liquidSurface
             << "Entry 'isoValue' is " << isoValue_
             << ": it must lie strictly between 0 and 1"
             << exit(FatalIOError);
+    }
+    if (imageMaxPoints_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'imageMaxPoints' is " << imageMaxPoints_
+            << ": it must be at least 1" << exit(FatalIOError);
     }
     if (kernelScale_ <= 0)
     {
@@ -95,6 +105,7 @@ void Foam::liquidSurface::update
     lattice_->splat(particlePositions, cells, particleVolumes, kernelScale_);
 
     fraction_ = lattice_->fraction(alpha, matchVolume_);
+    cellFraction_ = alpha.primitiveField();
     surface_.reset
     (
         new latticeIsoSurface
@@ -215,6 +226,32 @@ Foam::fileName Foam::liquidSurface::write
             dir/t.name()/"hybridSurfaceLattice.vtu",
             fraction()
         );
+    }
+
+    if (writeImage_)
+    {
+        const latticeImage image
+        (
+            lattice(), fraction(), cellFraction_, imageMaxPoints_
+        );
+        if (image.values().empty())
+        {
+            Info<< "    no refined cells: no lattice image" << endl;
+        }
+        else
+        {
+            image.write(dir/t.name()/"hybridSurfaceLattice.vti");
+            Info<< "    lattice image          : " << image.size()[0]
+                << 'x' << image.size()[1] << 'x' << image.size()[2]
+                << " points, spacing " << image.spacing();
+            if (image.coarsening() > 1)
+            {
+                Info<< " (the fine spacing widened "
+                    << image.coarsening() << " times to fit"
+                    << " imageMaxPoints)";
+            }
+            Info<< endl;
+        }
     }
 
     return vtp;

@@ -30,6 +30,8 @@ Usage
     kernelScale     2.5;
     matchVolume     true;
     closeBoundary   true;
+    writeImage      false;
+    imageMaxPoints  10000000;
     \endverbatim
 
     \table
@@ -41,6 +43,8 @@ Usage
         kernelScale  | kernel spacing / particle spacing (> 0) | no | 2.5
         matchVolume  | 0.5 level encloses the liquid        | no  | true
         closeBoundary | capped where liquid meets walls     | no  | true
+        writeImage   | also the lattice as ImageData (.vti) | no  | false
+        imageMaxPoints | image size limit (points)          | no  | 1e7
     \endtable
 
 SourceFiles
@@ -92,6 +96,12 @@ class liquidSurface
         //- Cap the surface where the liquid touches the boundary
         bool closeBoundary_;
 
+        //- Also write the lattice resampled as ImageData (.vti)
+        bool writeImage_;
+
+        //- Largest image (points); a larger one gets a wider spacing
+        label imageMaxPoints_;
+
         //- The lattice of the last update
         autoPtr<fineLattice> lattice_;
 
@@ -100,6 +110,9 @@ class liquidSurface
 
         //- The fine fraction of the last update
         scalarField fraction_;
+
+        //- The cell volume fraction of the last update
+        scalarField cellFraction_;
 
 
 public:
@@ -174,7 +187,8 @@ public:
 
         //- Write the surface of the last update to
         //  <dir>/<time>/hybridSurface.{vtp,vtu} (and the lattice as
-        //  hybridSurfaceLattice.vtu), and the series files of dir;
+        //  hybridSurfaceLattice.vtu; with writeImage as
+        //  hybridSurfaceLattice.vti), and the series files of dir;
         //  returns the .vtp written
         fileName write
         (

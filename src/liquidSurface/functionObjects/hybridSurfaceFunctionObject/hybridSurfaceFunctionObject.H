@@ -68,6 +68,7 @@ Usage
             matchVolume     true;
             closeBoundary   true;
             writeLattice    false;
+            writeImage      false;
         }
     }
     \endverbatim
@@ -80,7 +81,8 @@ Usage
         writeLattice | also the fine lattice as .vtu        | no  | false
     \endtable
     and the entries of liquidSurface (field, refinement, isoValue, cloud,
-    kernelScale, matchVolume, closeBoundary) with their defaults.
+    kernelScale, matchVolume, closeBoundary, writeImage, imageMaxPoints)
+    with their defaults.
 
 SourceFiles
     hybridSurfaceFunctionObject.C
