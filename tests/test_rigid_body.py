@@ -8,6 +8,7 @@ entry, and a restart continues the body's state."""
 
 import re
 import shutil
+import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -212,3 +213,49 @@ def test_restart_continues_the_body(tmp_path):
     sb = FoamFile(half / "0.1" / "uniform" / "rigidBodyState")
     assert sa["mass"] == sb["mass"]
     assert np.allclose(sa["velocity"], sb["velocity"], rtol=1e-4, atol=1e-5)
+
+
+@pytest.mark.skipif(shutil.which("mpirun") is None, reason="no mpirun")
+def test_parallel_moves_the_body_as_serial(tmp_path):
+    """The body split between two processors (the case's decomposition,
+    simple (2 1 1), cuts the tank at x = 0.05 m, through the body's
+    centre): force and torque are summed over the processors and the
+    master integrates the motion and scatters it, so both processors hold
+    the same state, bit for bit, and it follows the serial run to the
+    linear solvers' tolerance."""
+    serial = make_case(tmp_path, "serial", end=0.1, write=0.05,
+                       density=2000)
+    run(["hybridInterFoam"], serial)
+    par = make_case(tmp_path, "parallel", end=0.1, write=0.05,
+                    density=2000)
+    run(["decomposePar"], par)
+    proc = subprocess.run(
+        ["mpirun", "-np", "2", "--oversubscribe", "hybridInterFoam",
+         "-parallel"],
+        cwd=par, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+        stdin=subprocess.DEVNULL, text=True, timeout=300,
+    )
+    (par / "log.hybridInterFoam").write_text(proc.stdout)
+    assert proc.returncode == 0, proc.stdout[-3000:]
+
+    # Each processor's view of the body at the end
+    states = [FoamFile(par / f"processor{i}" / "0.1" / "uniform" /
+                       "rigidBodyState") for i in (0, 1)]
+    for key in ("centre", "velocity", "angularVelocity", "orientation",
+                "force", "torque"):
+        assert np.array_equal(np.asarray(states[0][key]),
+                              np.asarray(states[1][key])), key
+    assert states[0]["mass"] == states[1]["mass"]
+
+    a, b = body_log(serial), body_log(par)
+    assert np.array_equal(a["time"], b["time"])
+    dy = np.abs(a["y"] - b["y"]).max()
+    dv = np.abs(a["vy"] - b["vy"]).max()
+    print(f"parallel: fell {0.06 - b['y'][-1]:.4f} m; serial - parallel "
+          f"max |dy| {dy:.2e} m, max |dvy| {dv:.2e} m/s")
+    serial_state = FoamFile(serial / "0.1" / "uniform" / "rigidBodyState")
+    assert states[0]["mass"] == pytest.approx(serial_state["mass"],
+                                              rel=1e-12)
+    assert b["y"][-1] < 0.06 - RADIUS
+    assert dy < 1e-4 * RADIUS
+    assert dv < 1e-3 * abs(b["vy"][-1])

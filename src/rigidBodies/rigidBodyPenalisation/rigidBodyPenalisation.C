@@ -13,6 +13,7 @@ License
 #include "rigidBodyPenalisation.H"
 #include "fvMatrices.H"
 #include "fvmSup.H"
+#include "fvcGrad.H"
 #include "gravityMeshObject.H"
 #include "zeroGradientFvPatchFields.H"
 #include "quaternion.H"
@@ -37,6 +38,66 @@ Foam::vector Foam::fv::rigidBodyPenalisation::gravity() const
     // interFoam's g (readGravitationalAcceleration.H): the mesh object of
     // the time registry, read from constant/g
     return meshObjects::gravity::New(mesh_.time()).value();
+}
+
+
+Foam::scalar Foam::fv::rigidBodyPenalisation::holdCoeff
+(
+    const scalar chi
+) const
+{
+    if (!fractionHold_)
+    {
+        return penalty_*chi;
+    }
+
+    // kappa/(1 + kappa) = chi below the cap: a cell holds the share chi of
+    // the velocity the fluid would have without the body
+    if (chi < penalty_/(1 + penalty_))
+    {
+        return chi/(1 - chi);
+    }
+    return penalty_;
+}
+
+
+Foam::vector Foam::fv::rigidBodyPenalisation::surfaceTorque
+(
+    const volScalarField& rho,
+    const volVectorField& U
+) const
+{
+    const volScalarField& p = mesh_.lookupObject<volScalarField>(pName_);
+    const volScalarField& nu = mesh_.lookupObject<volScalarField>(nuName_);
+    const vectorField& C = mesh_.C().primitiveField();
+    const scalarField& V = mesh_.V().field();
+    const rigidBody::kinematics& k = body_->current();
+    const bodyShape& shape = body_->shape();
+
+    const volVectorField gradChi(fvc::grad(chi_));
+    const volTensorField gradU(fvc::grad(U));
+
+    vector T(Zero);
+    forAll(C, celli)
+    {
+        const vector& gc = gradChi[celli];
+        if (magSqr(gc) > 0)
+        {
+            // -grad(chi) dV is the area element of the smoothed surface:
+            // its direction is the shape's own outward normal, so that
+            // the pressure has no torque on a sphere, whatever the grid
+            const point x(body_->localPoint(C[celli], k));
+            const vector n(k.Q & shape.outwardNormal(x));
+            const vector dA(-(n & gc)*V[celli]*n);
+            const tensor& gU = gradU[celli];
+            const tensor tau(rho[celli]*nu[celli]*(gU + gU.T()));
+            const vector traction((tau & dA) - p[celli]*dA);
+            T += (body_->arm(C[celli], k) ^ traction);
+        }
+    }
+    reduce(T, sumOp<vector>());
+
+    return T;
 }
 
 
@@ -210,7 +271,10 @@ Foam::fv::rigidBodyPenalisation::rigidBodyPenalisation
     functionObjects::writeFile(mesh, "rigidBody", "rigidBody"),
     UName_(coeffs_.getOrDefault<word>("U", "U")),
     rhoName_(coeffs_.getOrDefault<word>("rho", "rho")),
+    pName_(coeffs_.getOrDefault<word>("p", "p")),
+    nuName_(coeffs_.getOrDefault<word>("nu", "nu")),
     penalty_(coeffs_.getOrDefault<scalar>("penalty", 1e4)),
+    fractionHold_(false),
     body_(),
     chi_
     (
@@ -244,6 +308,20 @@ Foam::fv::rigidBodyPenalisation::rigidBodyPenalisation
         FatalIOErrorInFunction(coeffs_)
             << "Entry 'penalty' is " << penalty_ << ": it must be positive"
             << nl << exit(FatalIOError);
+    }
+
+    const word coeffType(coeffs_.getOrDefault<word>("coefficient", "penalty"));
+    if (coeffType == "fraction")
+    {
+        fractionHold_ = true;
+    }
+    else if (coeffType != "penalty")
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Entry 'coefficient' is '" << coeffType << "': expected"
+            << " penalty (kappa = penalty chi) or fraction"
+            << " (kappa = min(chi/(1 - chi), penalty))" << nl
+            << exit(FatalIOError);
     }
 
     const scalar smoothingWidth =
@@ -299,6 +377,7 @@ Foam::fv::rigidBodyPenalisation::rigidBodyPenalisation
     );
 
     Info<< "    rigidBodyPenalisation " << name_ << ": penalty " << penalty_
+        << ", coefficient " << coeffType
         << ", smoothingWidth " << smoothingWidth << ", virtualMassCoeff "
         << virtualMassCoeff << ", rhoRef " << rhoRef << endl;
 
@@ -366,7 +445,7 @@ void Foam::fv::rigidBodyPenalisation::addSup
     const volVectorField& U = eqn.psi();
     const vectorField& C = mesh_.C().primitiveField();
     const scalarField& chi = chi_.primitiveField();
-    const scalar rEta = penalty_/mesh_.time().deltaTValue();
+    const scalar deltaT = mesh_.time().deltaTValue();
 
     volScalarField::Internal coeff
     (
@@ -385,7 +464,7 @@ void Foam::fv::rigidBodyPenalisation::addSup
     {
         if (chi[celli] > 0)
         {
-            coeff[celli] = rEta*rho[celli]*chi[celli];
+            coeff[celli] = rho[celli]*holdCoeff(chi[celli])/deltaT;
             Ub[celli] = body_->velocity(C[celli]);
         }
     }
@@ -405,7 +484,6 @@ void Foam::fv::rigidBodyPenalisation::correct(volVectorField& U)
     const scalarField& chi = chi_.primitiveField();
     const rigidBody::kinematics& k = body_->current();
     const scalar deltaT = mesh_.time().deltaTValue();
-    const scalar rEta = penalty_/deltaT;
     const vector g(gravity());
 
     vector Fpen(Zero);
@@ -423,7 +501,11 @@ void Foam::fv::rigidBodyPenalisation::correct(volVectorField& U)
             const vector r(body_->arm(C[celli], k));
             const scalar m = chi[celli]*rho[celli]*V[celli];
             const vector Ub(k.v + (k.omega ^ r));
-            const vector f(rEta*m*(U[celli] - Ub));
+            const vector f
+            (
+                rho[celli]*holdCoeff(chi[celli])/deltaT*V[celli]
+               *(U[celli] - Ub)
+            );
 
             Fpen += f;
             Tpen += (r ^ f);
@@ -455,7 +537,17 @@ void Foam::fv::rigidBodyPenalisation::correct(volVectorField& U)
     }
 
     force_ = Fpen - Min*g + (Pin - Pin0_)/deltaT;
-    torque_ = Tpen - (Sin ^ g) + (Lin - Lin0_)/deltaT + (k.v ^ Pin);
+    torque_ = surfaceTorque(rho, U);
+    if (debug)
+    {
+        Info<< "    rigidBodyPenalisation " << name_ << ": F_pen " << Fpen
+            << " -M_in g " << -Min*g << " dP_in/dt " << (Pin - Pin0_)/deltaT
+            << nl << "    T_pen " << Tpen << " -S_in x g " << -(Sin ^ g)
+            << " dL_in/dt " << (Lin - Lin0_)/deltaT << " v x P_in "
+            << (k.v ^ Pin) << nl << "    inside-fluid torque "
+            << Tpen - (Sin ^ g) + (Lin - Lin0_)/deltaT + (k.v ^ Pin)
+            << " surface torque " << torque_ << endl;
+    }
     Pin_ = Pin;
     Lin_ = Lin;
     trialTime_ = mesh_.time().value();

@@ -18,13 +18,25 @@ Description
 
     The momentum equation gets the implicit source
     \verbatim
-        - rho chi/eta (U - U_b),    U_b = v + omega x (x - c),
-        eta = deltaT/penalty
+        - rho kappa(chi)/deltaT (U - U_b),    U_b = v + omega x (x - c)
     \endverbatim
-    with chi the body's smoothed solid fraction (rigidBody, bodyShape).  It
-    enters interFoam's UEqn through fvOptions(rho, U) as fvm::Sp: the
-    coefficient goes to the diagonal, so to UEqn.A() and rAU, and
-    rho chi/eta U_b to UEqn.H(); pEqn.H builds HbyA = rAU H and
+    with chi the body's smoothed solid fraction (rigidBody, bodyShape).
+    Against the cell's inertia rho/deltaT a cell keeps the share
+    kappa/(1 + kappa) of the velocity change towards U_b in a step.
+    coefficient penalty (default): kappa = penalty chi, the plain Brinkman
+    term; every cell with chi > 1/penalty moves with the body, so the body
+    acts about half a smoothing width larger than it is, and the liquid
+    stays out of it.  coefficient fraction: kappa = min(chi/(1 - chi),
+    penalty), a cell keeps the share chi, the effective no-slip surface is
+    the chi = 1/2 contour, the body's own.  Measured (bench/rigidBody,
+    sphere ten cells across at Re 20): terminal speed 9.4% below the drag
+    curve with fraction, 15.4% with penalty; but a body falling into the
+    pool takes in liquid through the softer band (alpha in its core 0.095
+    against 0.021 with penalty, tests/test_rigid_body.py).
+
+    The source enters interFoam's UEqn through fvOptions(rho, U) as
+    fvm::Sp: the coefficient goes to the diagonal, so to UEqn.A() and rAU,
+    and rho kappa/deltaT U_b to UEqn.H(); pEqn.H builds HbyA = rAU H and
     U = HbyA - rAU grad(p_rgh)...: in the body rAU is about deltaT/(rho
     penalty), the pressure cannot drive the flow and U = U_b there, as in
     explicitPorositySource, whose resistance is also a matrix source.
@@ -33,7 +45,7 @@ Description
     Force and torque on the body.  The penalisation holds the fluid inside
     the body; what it exerts on that fluid is minus F_pen,
     \verbatim
-        F_pen = sum_cells rho chi/eta (U - U_b) V
+        F_pen = sum_cells rho kappa/deltaT (U - U_b) V
     \endverbatim
     The momentum balance of the chi-weighted fluid inside the body then gives
     the force of the outside fluid on the body's surface (pressure, viscous
@@ -42,12 +54,24 @@ Description
         F = F_pen - M_in g + d/dt P_in,
         M_in = sum rho chi V,  P_in = sum rho chi U V
     \endverbatim
-    (Kempe & Froehlich 2012, J. Comput. Phys. 231, 3663-3684, eq. 13),
-    and likewise the torque about the centre c,
+    (Kempe & Froehlich 2012, J. Comput. Phys. 231, 3663-3684, eq. 13).
+    The torque about the centre c is the stress of the outside fluid on
+    the smoothed surface, whose area element is -grad(chi) dV,
     \verbatim
-        T = T_pen - S_in x g + d/dt L_in + v x P_in,
-        S_in = sum rho chi (x - c) V,  L_in = sum rho chi (x - c) x U V
+        T = sum_cells (x - c) x (tau - p I) & dA,
+        dA = -(n & grad(chi)) n V,  tau = rho nu (grad(U) + grad(U)^T)
     \endverbatim
+    with n the shape's own outward normal at the cell centre (so the
+    pressure has no torque on a sphere or a cylinder, whatever the grid)
+    and p, nu interFoam's pressure and mixture viscosity.  The momentum
+    balance of the inside fluid would give the torque as T_pen - S_in x g
+    + d/dt L_in + v x P_in (S_in, L_in its first moment and angular
+    momentum about c), but at a free surface the inside fluid is water
+    below and air above, its gravity torque and holding torque are each
+    ~1e3 times the stress torque and do not cancel on the grid: a floating
+    cylinder released symmetrically spun up to 3.8 rad/s with it, 0.006
+    rad/s with the surface stress (tests/test_rigid_body.py).
+
     Gravity and buoyancy: interFoam carries gravity as -gh grad(rho) in the
     pressure equation, so neither F_pen nor the pressure alone is the
     buoyancy.  In still water around a body at rest F_pen = 0 (nothing to
@@ -102,7 +126,10 @@ Usage
             properties      rigidBodyProperties;  // constant/<properties>
             U               U;
             rho             rho;
-            penalty         1e4;        // eta = deltaT/penalty
+            p               p;          // pressure, for the torque
+            nu              nu;         // mixture viscosity, for the torque
+            penalty         1e4;        // largest kappa
+            coefficient     penalty;    // or fraction
             smoothingWidth  1;          // chi smoothing [cell widths]
             virtualMassCoeff 1;
             // rhoRef       1000;       // default: max(rho) at the start
@@ -142,12 +169,19 @@ class rigidBodyPenalisation
 {
     // Private Data
 
-        //- Names of the velocity and density fields
+        //- Names of the velocity, density, pressure and kinematic
+        //  viscosity fields
         word UName_;
         word rhoName_;
+        word pName_;
+        word nuName_;
 
-        //- eta = deltaT/penalty
+        //- Largest penalisation coefficient kappa (cells inside)
         scalar penalty_;
+
+        //- kappa = min(chi/(1 - chi), penalty) (coefficient fraction)
+        //  rather than penalty chi
+        bool fractionHold_;
 
         //- The body
         autoPtr<rigidBody> body_;
@@ -180,6 +214,18 @@ class rigidBodyPenalisation
 
         //- Gravity (constant/g)
         vector gravity() const;
+
+        //- Penalisation coefficient kappa (times rho/deltaT) of a cell of
+        //  solid fraction chi
+        scalar holdCoeff(const scalar chi) const;
+
+        //- Torque about the centre of the pressure and viscous stress on
+        //  the smoothed surface
+        vector surfaceTorque
+        (
+            const volScalarField& rho,
+            const volVectorField& U
+        ) const;
 
         //- Momentum and angular momentum of the fluid inside the body
         void insideMomentum
