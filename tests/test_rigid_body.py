@@ -2,7 +2,8 @@
 sphere in a mesh one cell deep is a circular cylinder along z, radius 12.5
 mm = five cells), moved by the fvOption rigidBodyPenalisation of
 src/rigidBodies: neutral buoyancy stays put, a heavy body sinks, a light
-one rises and bobs at the surface, prescribed motion is exact, a body
+one rises and bobs at the surface without spinning and floats at the
+draught of Archimedes, prescribed motion is exact, a body
 falling in from the air keeps little liquid inside it, bad input names the
 entry, and a restart continues the body's state."""
 
@@ -110,6 +111,63 @@ def test_light_rises_and_bobs(tmp_path):
     assert np.any(vy[late] > 0.01) and np.any(vy[late] < -0.01)
     assert 0.095 < y[late].min() and y[late].max() < 0.135
     assert np.abs(b["x"] - 0.05).max() < 0.2 * RADIUS
+    # Released on the tank's mirror plane, the cylinder has no reason to
+    # turn: the torque left is the solvers' asymmetric round-off (Gauss-
+    # Seidel sweeps, the MULES limiter) carried by the sloshing.  The rim
+    # speed stays below 1% of the peak rise speed (with the torque of the
+    # inside fluid's balance it reached 15%, 3.8 rad/s)
+    spin = np.abs(b["omegaz"]).max()
+    print(f"light: max |omega| {spin:.2e} rad/s, rim speed "
+          f"{spin * RADIUS / vy.max():.1e} of the peak rise speed")
+    assert spin * RADIUS < 0.01 * vy.max()
+
+
+def circle_draught(ratio, r=RADIUS):
+    """Depth of a floating circular cylinder of density ratio `ratio`
+    (Archimedes: the circular segment below the surface holds the share
+    `ratio` of the area)."""
+    lo, hi = 0.0, 2 * r
+    for _ in range(100):
+        d = 0.5 * (lo + hi)
+        seg = r**2 * np.arccos((r - d) / r) - (r - d) * np.sqrt(
+            2 * r * d - d**2)
+        lo, hi = (d, hi) if seg < ratio * np.pi * r**2 else (lo, d)
+    return d
+
+
+@pytest.mark.parametrize("density", [500, 700])
+def test_light_floats_at_archimedes_draught(tmp_path, density):
+    """A light cylinder released under water rises, and floats at the
+    draught of Archimedes within 10%.  A viscous liquid (nu 1e-4) damps
+    the bobbing within the 2 s; the draught is the water level far from
+    the body (the liquid depth of the two outer quarters of the tank, the
+    inside of the body holds liquid too) minus the body's lowest point,
+    averaged over the write times of the last 0.8 s (three bobbing
+    periods)."""
+    case = make_case(tmp_path, end=2.0, write=0.05, density=density,
+                     centre=[0.05, 0.095, 0.00125])
+    FoamFile(case / "constant" / "transportProperties")["water"]["nu"] = \
+        1e-4
+    run(["hybridInterFoam"], case)
+    b = body_log(case)
+    assert b["y"].max() > 0.12 - RADIUS  # it came up to the surface
+    draughts = []
+    for t in FoamCase(case):
+        if t.time < 1.2 - 1e-9:
+            continue
+        alpha = np.asarray(t["alpha.water"].internal_field).reshape(64, 40)
+        depth = alpha.sum(axis=0) * 0.0025
+        level = 0.5 * (depth[:4].mean() + depth[-4:].mean())
+        i = np.searchsorted(b["time"], t.time - 1e-9)
+        draughts.append(level - (b["y"][i] - RADIUS))
+    measured = np.mean(draughts)
+    expected = circle_draught(density / 1000)
+    print(f"floating, density {density}: draught {1e3 * measured:.2f} mm "
+          f"(spread {1e3 * np.ptp(draughts):.2f} mm over "
+          f"{len(draughts)} times), Archimedes {1e3 * expected:.2f} mm: "
+          f"{100 * (measured / expected - 1):+.1f}%")
+    assert len(draughts) >= 16
+    assert abs(measured / expected - 1) < 0.1
 
 
 def test_prescribed_motion_is_exact(tmp_path):
