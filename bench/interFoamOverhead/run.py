@@ -11,12 +11,22 @@ each solver executes on a short run under valgrind's callgrind
 (--instructions-end-time, 0 to skip): a count does not depend on other load
 and repeats exactly for the same binary and input.
 
+With --cloud, hybridInterFoam runs with its particle cloud on
+(constant/sphCloudProperties of tests/cases/dropSplash2D, the SPH h scaled
+to the cell size) and a convection threshold the flow does not reach
+(--cloud-gamma, 0.9 against maxCo 0.5), so there is nothing to seed: every
+step pays for the seeding scan of the surface cells, the empty SPH step
+and the conservative alpha bounding that a cloud switches on, and the
+bench stops if any particle was seeded.
+Target there: a run-time ratio of at most 1.03.
+
     . etc/bashrc && build/venv/bin/python bench/interFoamOverhead/run.py \
-        [--cells-per-a 30] [--end-time 0.1] [--repeats 3]
+        [--cells-per-a 30] [--end-time 0.1] [--repeats 3] [--cloud]
 """
 
 import argparse
 import os
+import re
 import shutil
 import statistics
 import subprocess
@@ -24,7 +34,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from foamlib import FoamCase
+from foamlib import FoamCase, FoamFile
 
 PROJECT = Path(__file__).resolve().parents[2]
 
@@ -73,12 +83,35 @@ def make_case(root, cells_per_a, end_time):
     return case
 
 
+def add_cloud(case, cells_per_a, gamma):
+    """The drop-splash test case's cloud, h scaled to this grid's cells,
+    the seeding threshold gamma."""
+    props = case / "constant" / "sphCloudProperties"
+    shutil.copy(PROJECT / "tests" / "cases" / "dropSplash2D" / "constant"
+                / "sphCloudProperties", props)
+    # The test case: h = 0.003 m on 5 mm cells
+    a = float(FoamFile(case / "system" / "blockMeshDict")["scale"])
+    FoamFile(props)["subModels"]["sphDynamics"]["h"] = \
+        0.6 * a / cells_per_a
+    FoamFile(props)["subModels"]["underResolvedCellCoeffs"]["gamma"] = gamma
+
+
+def seeded(log):
+    """Particles seeded over a run, from the cloud lines of its log."""
+    return sum(int(n) for n in re.findall(
+        r"^Cloud \S+: particles = \d+\s+seeded = (\d+)", log, flags=re.M))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--cells-per-a", type=int, default=30)
     parser.add_argument("--end-time", type=float, default=0.1)
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--instructions-end-time", type=float, default=0.02)
+    parser.add_argument("--cloud", action="store_true",
+                        help="hybridInterFoam with its cloud on, nothing "
+                        "to seed")
+    parser.add_argument("--cloud-gamma", type=float, default=0.9)
     opts = parser.parse_args()
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -87,6 +120,9 @@ def main():
         for solver in ("interFoam", "hybridInterFoam"):
             cases[solver] = Path(tmp) / solver
             shutil.copytree(base, cases[solver])
+        if opts.cloud:
+            add_cloud(cases["hybridInterFoam"], opts.cells_per_a,
+                      opts.cloud_gamma)
 
         times = {s: [] for s in cases}
         cpu = {s: [] for s in cases}
@@ -107,6 +143,13 @@ def main():
                 memory[solver].append(m)
                 print(f"  run {i + 1}: {solver:16s} {s:8.2f} s wall "
                       f"{c:8.2f} s cpu {m:8.1f} MiB", flush=True)
+                log = (cases[solver] / f"log.{solver}").read_text()
+                if opts.cloud and solver == "hybridInterFoam":
+                    if "Cloud sphCloud:" not in log:
+                        raise SystemExit("--cloud: no cloud in the log")
+                    if seeded(log):
+                        raise SystemExit(f"--cloud: {seeded(log)} particles"
+                                         " seeded; the scene must seed none")
 
         instructions = {}
         if opts.instructions_end_time > 0 and shutil.which("valgrind"):
@@ -123,7 +166,9 @@ def main():
 
     cells = 32 * opts.cells_per_a ** 2
     print(f"damBreak, {cells} cells, end time {opts.end_time} s, "
-          f"{opts.repeats} runs each")
+          f"{opts.repeats} runs each"
+          + (", hybrid with its cloud on, nothing seeded" if opts.cloud
+             else ""))
     print(f"{'':18s}{'median wall':>12s}{'best wall':>11s}"
           f"{'median cpu':>12s}{'peak MiB':>10s}")
     row = {}
@@ -137,7 +182,8 @@ def main():
     ratio = [h / s for h, s in zip(row["hybridInterFoam"], row["interFoam"])]
     print(f"{'ratio':18s}{ratio[0]:12.3f}{ratio[1]:11.3f}"
           f"{ratio[2]:12.3f}{ratio[3]:10.3f}")
-    print(f"run-time ratio (median cpu) {ratio[2]:.3f} (target <= 1.02); "
+    print(f"run-time ratio (median cpu) {ratio[2]:.3f} (target <= "
+          f"{1.03 if opts.cloud else 1.02}); "
           f"peak-memory ratio {ratio[3]:.3f}")
     if instructions:
         i_s, i_h = instructions["interFoam"], instructions["hybridInterFoam"]
