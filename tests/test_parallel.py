@@ -3,15 +3,13 @@ SPH cloud, against the serial run: decomposePar, mpirun -np N
 hybridInterFoam -parallel, reconstructPar, on 2 and 4 processors (on one,
 OpenFOAM refuses -parallel: the run is the serial one).
 
-What must be the same in any decomposition, and is checked exactly:
-the particles the seeding model makes from the same fields (random seeds
-from the cell centres, Test-seedingModel's fingerprint), and, on one
-processor, the whole run.  What is not yet the same: SPH neighbours do not
-cross processor boundaries (issue 6), so once particles near a boundary
-interact the decomposed run departs from the serial one, and a splash is
-sensitive to that (particles absorbed a step earlier or later change alpha,
-the Courant number and the time steps).  Those comparisons have measured
-bounds (see the test docstrings and doc/parallel.md).
+What must be the same in any decomposition: the particles the seeding
+model makes from the same fields (random seeds from the cell centres,
+Test-seedingModel's fingerprint), checked exactly; the SPH forces across a
+processor boundary, to round-off; and the splash itself: the same ledger
+to 1e-10, the same particles seeded, counts within 1% (measured: the
+serial counts at every step).  On one processor, OpenFOAM refuses
+-parallel: the run is the serial one.
 
 Also: a cloud pushed across a processor boundary keeps its particles and
 volume; one rank failing ends the whole run with a non-zero exit (never a
@@ -85,7 +83,12 @@ def write_decompose_dict(case, n, method="simple", split=None):
 
 def prepare(dest, end_time=END_TIME):
     """A meshed, initialised copy of dropSplash2D with the alpha solver
-    converged to round-off (so that the ledger closes to 1e-10)."""
+    converged to round-off (so that the ledger closes to 1e-10) and the
+    pressure solvers too: a decomposed run takes other iterations to a
+    loose tolerance than the serial one (the DIC preconditioner works per
+    processor), and the splash amplifies that difference.  With the case's
+    own tolerances (pcorr 1e-5, p_rgh 1e-7 relTol 0.05) alpha is 1e-7
+    apart from serial after the first step; converged, 3e-15."""
     case = Path(dest)
     shutil.copytree(CASE, case)
     shutil.copytree(case / "0.orig", case / "0")
@@ -96,6 +99,10 @@ def prepare(dest, end_time=END_TIME):
     sol = FoamCase(case).fv_solution
     sol["solvers"]['"alpha.water.*"']["tolerance"] = 1e-14
     sol["solvers"]['"alpha.water.*"']["maxIter"] = 5000
+    for name in ('"pcorr.*"', "p_rgh"):
+        sol["solvers"][name]["tolerance"] = 1e-13
+        sol["solvers"][name]["relTol"] = 0
+        sol["solvers"][name]["maxIter"] = 5000
     run(["blockMesh"], case)
     run(["setFields"], case)
     return case
@@ -217,18 +224,22 @@ def test_one_processor_is_the_serial_run(tmp_path):
 # skipped alpha.correctBoundaryConditions() made Open MPI abort once).
 @pytest.mark.parametrize("n", [2, 4])
 def test_decomposed_splash(serial, decomposed, n):
-    """The splash on n processors against the serial run.
+    """The splash on n processors against the serial run, to the issue's
+    tolerances: the same ledger to 1e-10 (of the liquid volume), the same
+    number of particles seeded, particle counts over time within 1%, final
+    alpha within 1e-6.
 
-    Measured (END_TIME 0.04 s, this machine): np 2 (x split at the
-    drop's axis) and np 4 (2 x 2) follow the serial run step for step
-    until particles near the processor boundaries miss their neighbours on
-    the other side (step 33 of 79, when the splash falls back); after that the particle counts
-    depart by a few particles and the totals seeded by a few percent:
-    np 2: 32 identical steps, seeded 427 against 415 (2.9%), counts 4.5%
-    apart on average, final alpha 0.25 apart at most, 0.6% in sum |diff|;
-    np 4 (with the absorption fix): 32 identical steps, seeded 424 (2.2%),
-    counts 3.6%, alpha 0.31 at most, 0.7%.  The ledger closes to 3e-13
-    on each."""
+    Measured (END_TIME 0.04 s, this machine, the linear solvers converged
+    as in prepare()): np 2 (x split at the drop's axis) and np 4 (2 x 2)
+    take the serial run's 77 steps with the serial counts at every step
+    (417 seeded, 380 absorbed), the ledger's cell and particle volumes
+    within 1.4e-11 of the liquid volume of serial at every step, final alpha
+    5.2e-8 apart at most (2e-9 in sum |diff| / sum alpha); drift 3e-13.
+    What made the runs depart before (at step 31, particle volumes 1e-5
+    apart, then 3% more seeded): the absorption placed particle after
+    particle, so the result hung on the order of the particles, and
+    volume did not cross processor boundaries (absorptionModel::deposit
+    now places them all together); and the solvers' loose tolerances."""
     case, rc, out = decomposed(n)
     assert rc == 0, out[-3000:]
     assert f"nProcs : {n}" in out
@@ -249,7 +260,7 @@ def test_decomposed_splash(serial, decomposed, n):
           f"(serial {seeded_s:g}), absorbed {p[:, 3].sum():g} "
           f"(serial {s[:, 3].sum():g})")
 
-    # The steps before any departure are identical in count
+    # The steps with the serial counts
     same = 0
     while (same < min(len(s), len(p))
            and np.array_equal(s[same, 1:4], p[same, 1:4])):
@@ -261,6 +272,18 @@ def test_decomposed_splash(serial, decomposed, n):
     dev = np.abs(counts - s[:, 1]).sum() / s[:, 1].sum()
     print(f"np {n}: mean relative count difference {dev:.3g}")
 
+    # The same ledger: cell and particle volumes at every step
+    ledger_s = read_ledger(serial)
+    total = ledger_s["cells"][0]
+    dledger = 0.0
+    if len(ledger_s["time"]) == len(ledger["time"]):
+        dledger = max(
+            np.abs(ledger[k] - ledger_s[k]).max() / total
+            for k in ("cells", "particles")
+        )
+    print(f"np {n}: ledger cells and particles, max |diff| / liquid "
+          f"volume {dledger:.3g}")
+
     # Final alpha, reconstructed
     run(["reconstructPar", "-latestTime"], case)
     last = f"{END_TIME:g}"
@@ -271,10 +294,12 @@ def test_decomposed_splash(serial, decomposed, n):
     print(f"np {n}: final alpha max |diff| {dalpha:.3g}, "
           f"sum |diff| / sum alpha {dvol:.3g}")
 
-    assert same >= 25, "decomposed run departs before the splash"
-    assert abs(seeded_p - seeded_s) <= 0.05 * seeded_s
-    assert dev < 0.15
-    assert dvol < 0.02
+    assert len(p) == len(s)
+    assert np.abs(ledger["time"] - ledger_s["time"]).max() <= 1e-12
+    assert dledger <= 1e-10
+    assert seeded_p == seeded_s
+    assert dev <= 0.01
+    assert dalpha <= 1e-6
 
     # reconstructPar brings back the cloud of the last step
     cloud = case / last / "lagrangian" / "sphCloud"

@@ -16,6 +16,11 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "absorptionModel.H"
+#include "processorPolyPatch.H"
+#include "processorCyclicPolyPatch.H"
+#include "syncTools.H"
+
+#include <algorithm>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -40,79 +45,274 @@ Foam::scalar Foam::absorptionModel::room
 }
 
 
-Foam::scalar Foam::absorptionModel::deposit
+void Foam::absorptionModel::deposit
 (
-    const label celli,
-    const scalar v,
-    const vector& m,
+    const labelUList& cells,
+    const labelUList& keys,
+    const UList<scalar>& v,
+    const UList<vector>& m,
     const scalarField& alpha0,
     scalarField& dVolume,
-    vectorField& dMomentum
+    vectorField& dMomentum,
+    scalarField& left
 ) const
 {
-    scalar left = v;
+    const label nCells = mesh_.nCells();
+    const label nInternal = mesh_.nInternalFaces();
+    const labelUList& owner = mesh_.faceOwner();
+    const labelUList& neighbour = mesh_.faceNeighbour();
 
-    // The particle's own cell first
+    left = v;
+
+    // The particles by cell, and in a cell by key: the order in which a
+    // cell's particles give their volume, the same in any decomposition
+    labelList order(identity(cells.size()));
+    std::sort
+    (
+        order.begin(),
+        order.end(),
+        [&](const label a, const label b)
+        {
+            return
+                cells[a] < cells[b]
+             || (cells[a] == cells[b] && keys[a] < keys[b]);
+        }
+    );
+
+    // 1. Each cell takes what its particles hold, up to its room, from
+    //    its particles in key order
+
+    scalarField L(nCells, Zero);
+
+    for (const label i : order)
     {
-        const scalar put = min(left, room(celli, alpha0, dVolume));
+        const label celli = cells[i];
+        const scalar put = min(left[i], room(celli, alpha0, dVolume));
         if (put > 0)
         {
             dVolume[celli] += put;
-            dMomentum[celli] += put*m;
-            left -= put;
+            dMomentum[celli] += put*m[i];
+            left[i] -= put;
         }
+        L[celli] += left[i];
     }
 
-    if (left <= 0)
+    // 2. The rest to the face neighbours, here and across processors, in
+    //    rounds: a cell whose neighbour was asked for more than its
+    //    room offers the rest to the others in the next round
+
+    // Processor faces (not processorCyclic: serial has no such neighbours)
+    const label nBFaces = mesh_.nBoundaryFaces();
+    boolList onProcessor(nBFaces, false);
+    for (const polyPatch& pp : mesh_.boundaryMesh())
     {
-        return 0;
-    }
-
-    const labelList& nbrs = mesh_.cellCells()[celli];
-
-    // First pass: share the excess in proportion to the neighbours' room,
-    // so that it spreads evenly rather than filling one side
-    scalar totalRoom = 0;
-    for (const label nbri : nbrs)
-    {
-        totalRoom += room(nbri, alpha0, dVolume);
-    }
-
-    if (totalRoom > 0)
-    {
-        const scalar f = min(left/totalRoom, scalar(1));
-
-        for (const label nbri : nbrs)
+        if
+        (
+            isA<processorPolyPatch>(pp)
+         && !isA<processorCyclicPolyPatch>(pp)
+        )
         {
-            const scalar r = room(nbri, alpha0, dVolume);
-            const scalar put = min(left, min(r, f*r));
-            if (put > 0)
+            forAll(pp, i)
             {
-                dVolume[nbri] += put;
-                dMomentum[nbri] += put*m;
-                left -= put;
+                onProcessor[pp.start() + i - nInternal] = true;
             }
         }
     }
 
-    // Second pass: fill each neighbour in turn with what is left (the
-    // round-off of the first pass, or nothing)
-    for (const label nbri : nbrs)
+    // Rounds until nothing moves (a bound, for safety)
+    const label nRounds = 10;
+
+    for (label round = 0; round < nRounds; ++round)
     {
-        if (left <= 0)
+        // Whether any processor has something left: the rest is
+        // collective
+        L = Zero;
+        for (const label i : order)
         {
-            break;
+            L[cells[i]] += left[i];
         }
-        const scalar put = min(left, room(nbri, alpha0, dVolume));
-        if (put > 0)
+        bool any = false;
+        forAll(L, celli)
         {
-            dVolume[nbri] += put;
-            dMomentum[nbri] += put*m;
-            left -= put;
+            if (L[celli] > 0)
+            {
+                any = true;
+                break;
+            }
+        }
+        if (!returnReduce(any, orOp<bool>()))
+        {
+            return;
+        }
+
+        scalarField R(nCells);
+        forAll(R, celli)
+        {
+            R[celli] = room(celli, alpha0, dVolume);
+        }
+        scalarField nbrR;
+        syncTools::swapBoundaryCellList(mesh_, R, nbrR);
+
+        // Each cell's offer, as a fraction of each neighbour's room
+        scalarField sumR(nCells, Zero);
+        for (label facei = 0; facei < nInternal; ++facei)
+        {
+            sumR[owner[facei]] += R[neighbour[facei]];
+            sumR[neighbour[facei]] += R[owner[facei]];
+        }
+        forAll(onProcessor, bf)
+        {
+            if (onProcessor[bf])
+            {
+                sumR[owner[nInternal + bf]] += nbrR[bf];
+            }
+        }
+
+        scalarField f(nCells, Zero);
+        forAll(f, celli)
+        {
+            if (L[celli] > 0 && sumR[celli] > 0)
+            {
+                f[celli] = min(L[celli]/sumR[celli], scalar(1));
+            }
+        }
+        scalarField nbrF;
+        syncTools::swapBoundaryCellList(mesh_, f, nbrF);
+
+        // What each cell is asked for, and the fraction of it it takes
+        scalarField asked(nCells, Zero);
+        for (label facei = 0; facei < nInternal; ++facei)
+        {
+            const label o = owner[facei];
+            const label n = neighbour[facei];
+            asked[n] += f[o]*R[n];
+            asked[o] += f[n]*R[o];
+        }
+        forAll(onProcessor, bf)
+        {
+            if (onProcessor[bf])
+            {
+                const label o = owner[nInternal + bf];
+                asked[o] += nbrF[bf]*R[o];
+            }
+        }
+
+        scalarField g(nCells, scalar(1));
+        forAll(g, celli)
+        {
+            if (asked[celli] > R[celli])
+            {
+                g[celli] = R[celli]/asked[celli];
+            }
+        }
+        scalarField nbrG;
+        syncTools::swapBoundaryCellList(mesh_, g, nbrG);
+
+        // Volume from o to n: f[o]*R[n]*g[n], the same product on both sides
+        // of a processor face, so what leaves one side arrives on the other
+        scalarField given(nCells, Zero);
+        for (label facei = 0; facei < nInternal; ++facei)
+        {
+            const label o = owner[facei];
+            const label n = neighbour[facei];
+            given[o] += f[o]*R[n]*g[n];
+            given[n] += f[n]*R[o]*g[o];
+        }
+        forAll(onProcessor, bf)
+        {
+            if (onProcessor[bf])
+            {
+                const label o = owner[nInternal + bf];
+                given[o] += f[o]*nbrR[bf]*nbrG[bf];
+            }
+        }
+
+        bool moved = false;
+        forAll(given, celli)
+        {
+            if (given[celli] > 0)
+            {
+                moved = true;
+                break;
+            }
+        }
+        if (!returnReduce(moved, orOp<bool>()))
+        {
+            return;
+        }
+
+        // The cell's particles give it in key order; a cell that gave all
+        // but round-off is emptied (the round-off stays in the cell).  The
+        // momentum per volume of what the cell gave goes with it
+        scalarField G(nCells, Zero);
+        vectorField GM(nCells, Zero);
+        for (const label i : order)
+        {
+            const label celli = cells[i];
+            if (!(left[i] > 0) || !(given[celli] > 0))
+            {
+                continue;
+            }
+            const bool all = (L[celli] - given[celli] <= 1e-12*L[celli]);
+            const scalar take =
+                (all ? left[i] : min(left[i], given[celli] - G[celli]));
+            if (take > 0)
+            {
+                left[i] -= take;
+                G[celli] += take;
+                GM[celli] += take*m[i];
+            }
+        }
+
+        vectorField mGiven(nCells, Zero);
+        forAll(G, celli)
+        {
+            if (G[celli] > 0)
+            {
+                mGiven[celli] = GM[celli]/G[celli];
+
+                // Round-off of an emptied cell
+                const scalar rest = G[celli] - given[celli];
+                dVolume[celli] += rest;
+                dMomentum[celli] += rest*mGiven[celli];
+            }
+        }
+        vectorField nbrMGiven;
+        syncTools::swapBoundaryCellList(mesh_, mGiven, nbrMGiven);
+
+        for (label facei = 0; facei < nInternal; ++facei)
+        {
+            const label o = owner[facei];
+            const label n = neighbour[facei];
+
+            const scalar toN = f[o]*R[n]*g[n];
+            if (toN > 0)
+            {
+                dVolume[n] += toN;
+                dMomentum[n] += toN*mGiven[o];
+            }
+
+            const scalar toO = f[n]*R[o]*g[o];
+            if (toO > 0)
+            {
+                dVolume[o] += toO;
+                dMomentum[o] += toO*mGiven[n];
+            }
+        }
+        forAll(onProcessor, bf)
+        {
+            if (onProcessor[bf])
+            {
+                const label o = owner[nInternal + bf];
+                const scalar in = nbrF[bf]*R[o]*g[o];
+                if (in > 0)
+                {
+                    dVolume[o] += in;
+                    dMomentum[o] += in*nbrMGiven[bf];
+                }
+            }
         }
     }
-
-    return (left > 0 ? left : 0);
 }
 
 

@@ -37,9 +37,11 @@ Description
     Cells whose alpha is above 1 on entry receive nothing and are not
     changed; alpha below 0 is not corrected here.
 
-    Spilling uses the local face neighbours only (mesh.cellCells()), so no
-    volume crosses a processor boundary: in parallel a particle next to a
-    full processor-boundary cell may keep part of its volume a step longer.
+    deposit() places the particles of one call all together, so that the
+    result depends neither on the order of the particles nor on the
+    decomposition: the face neighbours across processor boundaries take
+    part as the others do, their rooms and shares exchanged through the
+    processor patches (syncTools::swapBoundaryCellList).
 
     Selected by the keyword absorptionModel in the subModels dictionary of
     constant/sphCloudProperties; coefficients in \<model\>Coeffs.
@@ -113,23 +115,35 @@ protected:
             const scalarField& dVolume
         ) const;
 
-        //- Place up to v [m^3] in cell celli and, what does not fit, in
-        //  its face neighbours with room: first in proportion to their
-        //  room (one pass, in the order of mesh.cellCells()), then a
-        //  second pass in the same order filling each in turn (takes up
-        //  the round-off of the first).  alpha0 is the alpha at the start
-        //  of the step, dVolume the volume already placed; both the
-        //  volume and m*volume (m: momentum per volume, rho*U) are added
-        //  to dVolume and dMomentum.  Returns the volume that did not fit
-        //  (0 when all of v was placed).
-        scalar deposit
+        //- Place the volumes v [m^3] of particles in cells (momentum per
+        //  volume m: rho*U) in the grid, all particles of the call
+        //  together, so that neither their order nor the decomposition
+        //  matters:
+        //  -# each cell takes what its particles hold, up to its room,
+        //     from its particles in the order of their keys (originId: the
+        //     same in any decomposition), so at most one is left partly;
+        //  -# what is left of a cell is offered to its face neighbours (on
+        //     this processor or across a processor boundary) in proportion
+        //     to their room, up to all of it; a neighbour asked for more
+        //     than its room by several cells takes the same fraction of
+        //     each offer; the cell's particles give what was taken, again
+        //     in key order, with their momentum.
+        //  alpha0 is the alpha at the start of the step (what counts as
+        //  full), dVolume the volume already placed; the volume and its
+        //  momentum are added to dVolume and dMomentum.  left is what did
+        //  not fit of each particle (0: all of it was placed).
+        //  Collective: every processor calls it, with or without
+        //  particles.
+        void deposit
         (
-            const label celli,
-            const scalar v,
-            const vector& m,
+            const labelUList& cells,
+            const labelUList& keys,
+            const UList<scalar>& v,
+            const UList<vector>& m,
             const scalarField& alpha0,
             scalarField& dVolume,
-            vectorField& dMomentum
+            vectorField& dMomentum,
+            scalarField& left
         ) const;
 
         //- Set alpha = min(alpha0 + dVolume/V, 1) in the cells that

@@ -176,6 +176,15 @@ Foam::label Foam::absorptionModels::alphaThreshold::absorb
     List<bool> remove(cloud.size(), false);
     label i = 0;
 
+    // The particles that go back, placed all together after the loop
+    DynamicList<sphParcel*> going;
+    DynamicList<label> goingIndex;
+    DynamicList<label> goingCell;
+    DynamicList<label> goingKey;
+    DynamicList<scalar> goingVolume;
+    DynamicList<vector> goingM;
+    DynamicList<bool> goingLanded;
+
     for (sphParcel& p : cloud)
     {
         const label pi = i++;
@@ -206,20 +215,36 @@ Foam::label Foam::absorptionModels::alphaThreshold::absorb
             returnMomentum_ ? vector(p.rho()*p.U()) : vector(Zero)
         );
 
-        const scalar left =
-            deposit(p.cell(), p.volume(), m, full, dVolume, dMomentum);
+        going.append(&p);
+        goingIndex.append(pi);
+        goingCell.append(p.cell());
+        goingKey.append(p.originId());
+        goingVolume.append(p.volume());
+        goingM.append(m);
+        goingLanded.append(landed);
+    }
 
-        if (left > 0)
+    // Collective (the neighbours across processor boundaries take part)
+    scalarField left;
+    deposit
+    (
+        goingCell, goingKey, goingVolume, goingM, full, dVolume, dMomentum,
+        left
+    );
+
+    forAll(going, k)
+    {
+        if (left[k] > 0)
         {
             // Not all of it fits: the particle carries the rest
-            p.volume() = left;
+            going[k]->volume() = left[k];
             ++nPartial_;
-            carriedVolume_ += left;
+            carriedVolume_ += left[k];
         }
         else
         {
-            remove[pi] = true;
-            if (landed)
+            remove[goingIndex[k]] = true;
+            if (goingLanded[k])
             {
                 ++nLanded_;
             }

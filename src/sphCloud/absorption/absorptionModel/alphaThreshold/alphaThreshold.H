@@ -38,12 +38,14 @@ Description
        the grid instead of piling up under the surface.
     Both time tests allow a relative 1e-9, so that n steps of T/n reach T.
 
-    Its volume goes to alpha with deposit() (own cell first, the excess
-    above alpha = 1 to the face neighbours with room); if returnMomentum
-    is on, the momentum rho*v*U of every part goes with it to the same
-    cell.  A particle whose volume does not all fit keeps the rest (and
-    its velocity) and stays; it is counted in nPartial and carriedVolume,
-    not in the number absorbed.  See absorptionModel for the conservation
+    Its volume goes to alpha with deposit(), all such particles of the
+    step together (own cell first, the excess above alpha = 1 to the face
+    neighbours with room, across processor boundaries too; a cell's
+    particles in the order of their originId); if returnMomentum is on,
+    the momentum rho*v*U of every part goes with it.  A particle whose
+    volume does not all fit keeps the rest (and its velocity) and stays;
+    it is counted in nPartial and carriedVolume, not in the number
+    absorbed.  See absorptionModel for the conservation
     contract.  Moving bodies of the cloud (sphCloud::bodyInteraction) are
     walls: the part of a cell a body covers has no room (its solid
     fraction counts as liquid), so no liquid is put inside a body.
