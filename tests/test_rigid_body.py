@@ -10,6 +10,7 @@ entry, and a restart continues the body's state."""
 import re
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -19,6 +20,7 @@ from foamlib import FoamCase, FoamFile
 from conftest import run
 
 CASE = Path(__file__).resolve().parent / "cases" / "rigidBody2D"
+BENCH = Path(__file__).resolve().parents[1] / "bench" / "rigidBody"
 RADIUS = 0.0125
 COLUMNS = ("time x y z vx vy vz qw qx qy qz omegax omegay omegaz "
            "Fx Fy Fz Tx Ty Tz").split()
@@ -168,6 +170,54 @@ def test_light_floats_at_archimedes_draught(tmp_path, density):
           f"{100 * (measured / expected - 1):+.1f}%")
     assert len(draughts) >= 16
     assert abs(measured / expected - 1) < 0.1
+
+
+def drag_curve_speed(d, density, nu, rho=1000.0, g=9.81):
+    """Terminal speed of a sphere in an unbounded liquid from the
+    Schiller-Naumann drag curve, Cd = 24/Re (1 + 0.15 Re^0.687)."""
+    u = 0.01
+    for _ in range(500):
+        re = u * d / nu
+        cd = 24 / re * (1 + 0.15 * re**0.687)
+        u = np.sqrt(4 * d * (density - rho) * g / (3 * rho * cd))
+    return u
+
+
+def test_sphere_terminal_speed_3d(tmp_path):
+    """A sphere ten cells across (d 10 mm, density 2000) falls in a liquid
+    of nu 1e-4 (Re ~ 20): a quarter tank with symmetry planes through its
+    axis (bench/rigidBody/setupTerminal.py, 23 x 23 x 110 cells, 110 mm
+    height), held on the axis by sixDoFRigidBodyMotion's constraints.  By
+    0.3 s it is within 2% of its terminal speed (bench: 0.45 s); the speed
+    is within 20% of the drag curve times Di Felice's wall factor for a
+    tank 16 d wide (bench/README.md)."""
+    case = tmp_path / "terminal"
+    shutil.copytree(CASE, case)
+    shutil.copytree(case / "0.orig", case / "0")
+    run([sys.executable, BENCH / "setupTerminal.py", case, 0.01, 10, 2000,
+         1e-4, 0.08, 0.11, 0.085, 0.3], case, log="log.setup")
+    run(["blockMesh"], case)
+    run(["setFields"], case)
+    out = run(["hybridInterFoam"], case).output
+    assert "coefficient penalty" in out
+    b = body_log(case)
+    # Held on its axis, no turning
+    assert np.abs(b["x"]).max() == 0 and np.abs(b["y"]).max() == 0
+    assert np.abs(b["omegaz"]).max() == 0
+    late = b["time"] > 0.25
+    speed = -b["vz"][late].mean()
+    change = (b["vz"][late][0] - b["vz"][late][-1]) / speed
+    unbounded = drag_curve_speed(0.01, 2000, 1e-4)
+    re = speed * 0.01 / 1e-4
+    lam = 0.01 / 0.16
+    wall = ((1 - lam) / (1 - 0.33 * lam)) ** (
+        (3.3 + 0.085 * re) / (1 + 0.1 * re))
+    error = speed / (wall * unbounded) - 1
+    print(f"terminal speed {speed:.4f} m/s (Re {re:.1f}, change over the "
+          f"last 0.05 s {100 * change:+.1f}%), drag curve {unbounded:.4f} "
+          f"m/s x wall factor {wall:.3f}: {100 * error:+.1f}%")
+    assert abs(change) < 0.03
+    assert abs(error) < 0.2
 
 
 def test_prescribed_motion_is_exact(tmp_path):

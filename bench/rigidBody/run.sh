@@ -1,20 +1,21 @@
 #!/bin/bash
 #------------------------------------------------------------------------------
-# bench/rigidBody: the two 3D checks of issue 5 for rigidBodyPenalisation.
+# bench/rigidBody: terminal speed of a heavy sphere for rigidBodyPenalisation
+# (issue 5).
 #
-#   ./run.sh [heavy|light|all] [cellSize]
+#   ./run.sh [penalty|fraction|all] [cellsAcross]
 #
-# heavy: a sphere (d = 12 mm, density 1100) falls from rest in a water tank
-#        (0.06 x 0.06 x 0.15 m); its terminal speed is compared with the
-#        standard drag curve (Schiller-Naumann below Re 1000, Cd 0.44 above).
-#        Target: within 20%.
-# light: a sphere (d = 12 mm, density 500) released at the surface floats;
-#        its draught (depth of the lowest point below the mean water level,
-#        after 0.6 s) is compared with Archimedes' (for density ratio 0.5 it
-#        is the radius).  Target: within 10%.
-# Cases are built from tests/cases/rigidBody2D in bench/rigidBody/run/ with
-# a 3D blockMesh (default cell 1.5 mm: 4 cells per radius); results are
-# printed and appended to results.txt.  Runs one case at a time.
+# A sphere (d = 10 mm, density 2000) falls from rest in a liquid of density
+# 1000 and nu 1e-4 (Re ~ 20); a quarter of a square tank 160 x 160 x 160 mm
+# (symmetry planes through the sphere's axis; the sphere held on the axis by
+# sixDoFRigidBodyMotion's line and orientation constraints), uniform cells
+# of d/cellsAcross (default 10) out to 0.8 d from the axis, graded outwards.
+# Its terminal speed (mean of the last 20% of 0.45 s) is compared with the
+# standard drag curve (Schiller-Naumann, Clift) times the wall factor of
+# Di Felice (analyseTerminal.py).  Target: within 20%.  penalty and fraction
+# are the two values of the fvOption's entry coefficient.  The figures are
+# printed and appended to results.txt; one case at a time, niced.
+# The floating draught and the spin are CI tests (tests/test_rigid_body.py).
 #------------------------------------------------------------------------------
 cd "${0%/*}" || exit 1
 here="$(pwd -P)"
@@ -23,38 +24,38 @@ root="$(cd ../.. && pwd -P)"
 . "$root/etc/bashrc" || exit 1
 
 which="${1:-all}"
-dx="${2:-0.0015}"
+nd="${2:-10}"
 python="$root/build/venv/bin/python"
 
-makeCase()  # name density centreZ endTime waterLevel
+terminal()  # coefficient
 {
-    local case="$here/run/$1"
+    local case="$here/run/terminal-$1-$nd"
     rm -rf "$case"
     cp -r "$root/tests/cases/rigidBody2D" "$case"
     cp -r "$case/0.orig" "$case/0"
-    "$python" "$here/setup.py" "$case" "$dx" "$2" "$3" "$4" "$5" || return 1
-    (cd "$case" && blockMesh > log.blockMesh && setFields > log.setFields)
-}
-
-runCase()
-{
-    local case="$here/run/$1"
-    (cd "$case" && /usr/bin/time -f "%e" -o log.time \
-        hybridInterFoam > log.hybridInterFoam 2>&1) || {
-        echo "$1: hybridInterFoam failed (see $case/log.hybridInterFoam)"
+    "$python" "$here/setupTerminal.py" "$case" 0.01 "$nd" 2000 1e-4 0.08 \
+        0.16 0.13 0.45 "$1" > "$case/log.setup" || return 1
+    (
+        cd "$case" || exit 1
+        blockMesh > log.blockMesh && setFields > log.setFields \
+            && /usr/bin/time -f "%U %S %e" -o log.time \
+            nice -n 10 hybridInterFoam > log.hybridInterFoam 2>&1
+    ) || {
+        echo "terminal-$1: failed (see $case)"
         return 1
     }
+    {
+        echo "$(date -u +%F) coefficient $1, $nd cells across," \
+            "$(cat "$case/log.setup")"
+        "$python" "$here/analyseTerminal.py" "$case" 0.01 2000 1e-4 0.08
+    } | tee -a "$here/results.txt"
 }
 
-if [ "$which" = heavy ] || [ "$which" = all ]
+if [ "$which" = penalty ] || [ "$which" = all ]
 then
-    makeCase heavy 1100 0.12 0.6 0.145 && runCase heavy \
-        && "$python" "$here/analyse.py" heavy "$here/run/heavy" "$dx" \
-        | tee -a "$here/results.txt"
+    terminal penalty
 fi
-if [ "$which" = light ] || [ "$which" = all ]
+if [ "$which" = fraction ] || [ "$which" = all ]
 then
-    makeCase light 500 0.1 0.8 0.1 && runCase light \
-        && "$python" "$here/analyse.py" light "$here/run/light" "$dx" \
-        | tee -a "$here/results.txt"
+    terminal fraction
 fi
