@@ -505,6 +505,53 @@ def test_sph_forces_across_processors(tmp_path, n):
     assert diff <= 1e-12 * moved
 
 
+def test_alpha_repair_across_processors(tmp_path):
+    """alphaBounding on 1, 2 and 4 processors (Test-alphaBounding): over-
+    and undershoots whose only neighbours with room (or liquid) are across
+    the x = 0.1 m cut.  Decomposed, the repair passes volume through the
+    processor faces and gives the serial result: the same number of
+    repairs, alpha in [0, 1], the liquid's first moments equal to
+    round-off.  Measured: 10 repairs on 1, 2 and 4 processors, moments
+    equal to 1e-16 relative; with neighbours on the same processor only
+    (the earlier repair) 5918 and 4670 repairs in 10 passes, and alpha
+    still 1.00014 at most and -1.4e-4 at least."""
+    def numbers(out):
+        def get(label):
+            return float(re.search(rf"^{re.escape(label)}\s+(\S+)", out,
+                                   flags=re.M).group(1))
+        return {k: get(k) for k in (
+            "cell repairs", "max alpha after", "min alpha after",
+            "|volume change|/volume", "sum alpha V x", "sum alpha V y")}
+
+    results = {}
+    for n in (1, 2, 4):
+        case = tmp_path / f"np{n}"
+        shutil.copytree(CASE, case, ignore=shutil.ignore_patterns("0.orig"))
+        run(["blockMesh"], case)
+        if n == 1:
+            out = run(["Test-alphaBounding"], case).output
+        else:
+            write_decompose_dict(case, n, DECOMPOSITIONS[n][0])
+            run(["decomposePar"], case)
+            rc, out = mpirun(["Test-alphaBounding"], case, n, "log.test",
+                             timeout=60)
+            assert rc == 0, out[-3000:]
+        assert "All checks passed" in out
+        results[n] = numbers(out)
+        print(f"np {n}: {results[n]}")
+
+    serial = results[1]
+    assert serial["cell repairs"] > 0
+    for n in (2, 4):
+        r = results[n]
+        assert r["cell repairs"] == serial["cell repairs"]
+        assert r["max alpha after"] <= 1 + 1e-15
+        assert r["min alpha after"] >= -1e-15
+        assert r["|volume change|/volume"] <= 1e-14
+        for k in ("sum alpha V x", "sum alpha V y"):
+            assert r[k] == pytest.approx(serial[k], rel=1e-13)
+
+
 def test_failing_rank_ends_the_run(tmp_path):
     """A field that is bad on processor1 only (decomposed, then corrupted)
     ends the whole parallel run with a non-zero exit within the timeout;

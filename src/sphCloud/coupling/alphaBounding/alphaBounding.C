@@ -6,13 +6,54 @@
 #include "alphaBounding.H"
 #include "fvMesh.H"
 #include "PstreamReduceOps.H"
+#include "processorPolyPatch.H"
+#include "processorCyclicPolyPatch.H"
+#include "syncTools.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::alphaBounding::processorNeighbours
+(
+    labelListList& cellFaces,
+    scalarField& nbrV
+) const
+{
+    const label nInternal = mesh_.nInternalFaces();
+
+    cellFaces.setSize(mesh_.nCells());
+    for (labelList& faces : cellFaces)
+    {
+        faces.clear();
+    }
+
+    for (const polyPatch& pp : mesh_.boundaryMesh())
+    {
+        if
+        (
+            isA<processorPolyPatch>(pp)
+         && !isA<processorCyclicPolyPatch>(pp)
+        )
+        {
+            forAll(pp, i)
+            {
+                const label bf = pp.start() + i - nInternal;
+                cellFaces[mesh_.faceOwner()[pp.start() + i]].append(bf);
+            }
+        }
+    }
+
+    syncTools::swapBoundaryCellList(mesh_, mesh_.V().field(), nbrV);
+}
+
 
 bool Foam::alphaBounding::fillFromNeighbours
 (
     scalarField& alpha,
-    const label celli
+    const label celli,
+    const labelUList& procFaces,
+    scalarField& nbrAlpha,
+    const scalarField& nbrV,
+    scalarField& sent
 ) const
 {
     const scalarField& V = mesh_.V();
@@ -27,6 +68,11 @@ bool Foam::alphaBounding::fillFromNeighbours
         available += max(alpha[j], scalar(0))*V[j];
         nbrVolume += V[j];
     }
+    for (const label bf : procFaces)
+    {
+        available += max(nbrAlpha[bf], scalar(0))*nbrV[bf];
+        nbrVolume += nbrV[bf];
+    }
     if (!(available > 0))
     {
         // In bulk gas no neighbour holds liquid: pass the deficit on to all
@@ -38,6 +84,11 @@ bool Foam::alphaBounding::fillFromNeighbours
         for (const label j : nbrs)
         {
             alpha[j] -= need/nbrVolume;
+        }
+        for (const label bf : procFaces)
+        {
+            nbrAlpha[bf] -= need/nbrVolume;
+            sent[bf] -= need/nbrVolume*nbrV[bf];
         }
         alpha[celli] = 0;
         return true;
@@ -53,6 +104,13 @@ bool Foam::alphaBounding::fillFromNeighbours
         alpha[j] -= give/V[j];
         taken += give;
     }
+    for (const label bf : procFaces)
+    {
+        const scalar give = f*max(nbrAlpha[bf], scalar(0))*nbrV[bf];
+        nbrAlpha[bf] -= give/nbrV[bf];
+        sent[bf] -= give;
+        taken += give;
+    }
     alpha[celli] += taken/V[celli];
 
     return true;
@@ -62,7 +120,11 @@ bool Foam::alphaBounding::fillFromNeighbours
 bool Foam::alphaBounding::spillToNeighbours
 (
     scalarField& alpha,
-    const label celli
+    const label celli,
+    const labelUList& procFaces,
+    scalarField& nbrAlpha,
+    const scalarField& nbrV,
+    scalarField& sent
 ) const
 {
     const scalarField& V = mesh_.V();
@@ -77,6 +139,11 @@ bool Foam::alphaBounding::spillToNeighbours
         room += max(1 - alpha[j], scalar(0))*V[j];
         nbrVolume += V[j];
     }
+    for (const label bf : procFaces)
+    {
+        room += max(1 - nbrAlpha[bf], scalar(0))*nbrV[bf];
+        nbrVolume += nbrV[bf];
+    }
     if (!(room > 0))
     {
         // In bulk liquid no neighbour has room: pass the excess on to all
@@ -88,6 +155,11 @@ bool Foam::alphaBounding::spillToNeighbours
         for (const label j : nbrs)
         {
             alpha[j] += excess/nbrVolume;
+        }
+        for (const label bf : procFaces)
+        {
+            nbrAlpha[bf] += excess/nbrVolume;
+            sent[bf] += excess/nbrVolume*nbrV[bf];
         }
         alpha[celli] = 1;
         return true;
@@ -101,6 +173,13 @@ bool Foam::alphaBounding::spillToNeighbours
     {
         const scalar take = f*max(1 - alpha[j], scalar(0))*V[j];
         alpha[j] += take/V[j];
+        given += take;
+    }
+    for (const label bf : procFaces)
+    {
+        const scalar take = f*max(1 - nbrAlpha[bf], scalar(0))*nbrV[bf];
+        nbrAlpha[bf] += take/nbrV[bf];
+        sent[bf] += take;
         given += take;
     }
     alpha[celli] -= given/V[celli];
@@ -124,21 +203,56 @@ Foam::label Foam::alphaBounding::correct(volScalarField& alpha) const
 {
     scalarField& a = alpha.primitiveFieldRef();
 
+    // Neighbours across processor faces (none in serial)
+    labelListList procFaces;
+    scalarField nbrV;
+    processorNeighbours(procFaces, nbrV);
+
+    const label nInternal = mesh_.nInternalFaces();
+    const labelUList& owner = mesh_.faceOwner();
+
     label nRepairs = 0;
 
     for (label pass = 0; pass < nPasses_; ++pass)
     {
+        // The neighbours' alpha across processor faces at the start of the
+        // pass (updated here by what this side moves), and the volume this
+        // side moves through each face
+        scalarField nbrAlpha;
+        syncTools::swapBoundaryCellList(mesh_, a, nbrAlpha);
+        scalarField sent(nbrAlpha.size(), Zero);
+
         label nPass = 0;
 
         forAll(a, celli)
         {
             if (a[celli] < 0)
             {
-                nPass += fillFromNeighbours(a, celli);
+                nPass += fillFromNeighbours
+                (
+                    a, celli, procFaces[celli], nbrAlpha, nbrV, sent
+                );
             }
             else if (a[celli] > 1)
             {
-                nPass += spillToNeighbours(a, celli);
+                nPass += spillToNeighbours
+                (
+                    a, celli, procFaces[celli], nbrAlpha, nbrV, sent
+                );
+            }
+        }
+
+        // What the other side moved through each processor face arrives
+        // here (sent > 0: given to the other side)
+        syncTools::swapBoundaryFaceList(mesh_, sent);
+        forAll(procFaces, celli)
+        {
+            for (const label bf : procFaces[celli])
+            {
+                if (sent[bf] != 0)
+                {
+                    a[owner[nInternal + bf]] += sent[bf]/mesh_.V()[celli];
+                }
             }
         }
 

@@ -22,8 +22,10 @@ Description
     near 1, it leaves overshoots of 1e-6 to 1e-3.  The repair acts only on
     cells outside [0, 1]; a few passes settle what a first pass leaves in
     neighbours that were themselves out of bounds.  Face neighbours across
-    processor boundaries are not used: a violation there waits for the next
-    step.
+    processor boundaries take part like the others: their alpha and volume
+    come through the processor patches (syncTools) at the start of each
+    pass, and what a cell moves through a processor face is applied on the
+    other side at the end of the pass.
 
     hybridInterFoam applies it after the alpha equation when a particle
     cloud is active (solution { boundAlpha true; } in sphCloudProperties,
@@ -67,11 +69,39 @@ class alphaBounding
 
     // Private Member Functions
 
-        //- Fill cell celli from its neighbours up to 0; true if it changed
-        bool fillFromNeighbours(scalarField& alpha, const label celli) const;
+        //- Each cell's boundary faces on processor patches (indices from
+        //  the first boundary face), and the volumes of the cells across
+        void processorNeighbours
+        (
+            labelListList& cellFaces,
+            scalarField& nbrV
+        ) const;
 
-        //- Spill cell celli's excess above 1 to its neighbours
-        bool spillToNeighbours(scalarField& alpha, const label celli) const;
+        //- Fill cell celli from its neighbours up to 0, those across the
+        //  processor faces procFaces among them (alpha nbrAlpha, volume
+        //  nbrV, what is moved through each face added to sent); true if
+        //  it changed
+        bool fillFromNeighbours
+        (
+            scalarField& alpha,
+            const label celli,
+            const labelUList& procFaces,
+            scalarField& nbrAlpha,
+            const scalarField& nbrV,
+            scalarField& sent
+        ) const;
+
+        //- Spill cell celli's excess above 1 to its neighbours (as
+        //  fillFromNeighbours)
+        bool spillToNeighbours
+        (
+            scalarField& alpha,
+            const label celli,
+            const labelUList& procFaces,
+            scalarField& nbrAlpha,
+            const scalarField& nbrV,
+            scalarField& sent
+        ) const;
 
 
 public:
