@@ -9,8 +9,11 @@ with meshio.  The cubes are made here, in temporary folders.
 
 import base64
 import json
+import os
 import re
 import shutil
+import signal
+import subprocess
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -445,6 +448,73 @@ def test_utility_bad_settings(surface_case, settings, message):
     assert "FOAM FATAL IO ERROR" in result.output
     assert re.search(message, result.output), result.tail()
     assert "hybridSurfaceDict" in result.output
+
+
+DECOMPOSE = (
+    "FoamFile {{ version 2.0; format ascii; class dictionary; "
+    "object decomposeParDict; }}\nnumberOfSubdomains {n};\n"
+    "method simple;\ncoeffs {{ n ({n} 1 1); }}\n"
+)
+
+
+def mpirun(args, cwd, n, log, timeout=600):
+    """mpirun -np n <args> -parallel, killed (and failed) if it hangs."""
+    cmd = ["mpirun", "-np", str(n), "--oversubscribe",
+           *[str(a) for a in args], "-parallel"]
+    proc = subprocess.Popen(
+        cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+        stdin=subprocess.DEVNULL, text=True, start_new_session=True,
+    )
+    try:
+        out, _ = proc.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        out, _ = proc.communicate()
+        pytest.fail(f"{' '.join(cmd)} hangs in {cwd}")
+    (Path(cwd) / log).write_text(out)
+    assert proc.returncode == 0, out[-3000:]
+    return out
+
+
+@pytest.mark.skipif(shutil.which("mpirun") is None, reason="no mpirun")
+def test_utility_parallel_equals_serial(surface_case):
+    """hybridSurface -parallel on the case decomposed in two (the sphere
+    cut through its middle, x = 0.5): one surface per time, merged on the
+    master from the two processors' pieces, closed and manifold (no crack,
+    no doubled triangle where they meet), with the serial run's triangle
+    count, enclosed volume and area (1e-10)."""
+    case = surface_case
+    (case / "system/hybridSurfaceDict").write_text(
+        FOAM_HEADER.format("hybridSurfaceDict") + "refinement 2;\n")
+    (case / "system/decomposeParDict").write_text(DECOMPOSE.format(n=2))
+    run(["decomposePar", "-time", "0:1"], cwd=case)
+    out = case / "postProcessing/hybridSurface"
+
+    run(["hybridSurface"], cwd=case, log="log.serial")
+    serial = {}
+    for t in ("0", "0.5", "1"):
+        mesh = meshio.read(out / t / "hybridSurface.vtu")
+        serial[t] = (len(mesh.cells_dict["triangle"]),
+                     *mesh_checks(mesh.points.astype(float),
+                                  mesh.cells_dict["triangle"]))
+    shutil.rmtree(out)
+
+    log = mpirun(["hybridSurface"], case, 2, "log.parallel")
+    assert "particles              : 1364" in log
+    for t in ("0", "0.5", "1"):
+        mesh = meshio.read(out / t / "hybridSurface.vtu")
+        triangles = mesh.cells_dict["triangle"]
+        bad, volume, area = mesh_checks(mesh.points.astype(float), triangles)
+        n, _, s_volume, s_area = serial[t]
+        print(f"time {t}: {len(triangles)} / {n} triangles, bad edges {bad},"
+              f" volume {volume:.12e} / {s_volume:.12e}, area {area:.12e} /"
+              f" {s_area:.12e}")
+        assert bad == 0
+        assert len(triangles) == n
+        assert volume == pytest.approx(s_volume, rel=1e-10)
+        assert area == pytest.approx(s_area, rel=1e-10)
+    series = json.loads((out / "hybridSurface.vtp.series").read_text())
+    assert [f["time"] for f in series["files"]] == [0, 0.5, 1]
 
 
 def test_utility_no_time_directories(tmp_path):

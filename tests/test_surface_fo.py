@@ -20,7 +20,7 @@ import pytest
 from foamlib import FoamCase
 
 from conftest import PROJECT, run
-from test_surface import mesh_checks
+from test_surface import DECOMPOSE, mesh_checks, mpirun
 
 CASE = PROJECT / "tests" / "cases" / "dropSplash2D"
 END_TIME = 0.02
@@ -208,6 +208,47 @@ def test_function_object_equals_utility(splash):
         assert fo_volume == pytest.approx(ut_volume, rel=1e-6)
         assert fo_area == pytest.approx(ut_area, rel=1e-6)
         assert np.allclose(fo_points, ut_points, rtol=0, atol=1e-6)
+
+
+@pytest.mark.skipif(shutil.which("mpirun") is None, reason="no mpirun")
+def test_function_object_parallel(tmp_path):
+    """The drop splash decomposed in two (x, through the drop) and run with
+    mpirun: the function object writes one surface per write time, merged
+    from the processors' pieces, closed and manifold, and equal to the
+    serial utility's on the reconstructed fields (17 digits) to 1e-10 in
+    triangle count, volume and area."""
+    case = tmp_path / "dropSplash2D"
+    shutil.copytree(CASE, case)
+    shutil.copytree(case / "0.orig", case / "0")
+    control = FoamCase(case).control_dict
+    control["endTime"] = END_TIME
+    control["writeInterval"] = WRITE_INTERVAL
+    control["writePrecision"] = 17
+    with open(case / "system/controlDict", "a") as f:
+        f.write(FUNCTION)
+    (case / "system/hybridSurfaceDict").write_text(DICT)
+    (case / "system/decomposeParDict").write_text(DECOMPOSE.format(n=2))
+    run(["blockMesh"], cwd=case)
+    run(["setFields"], cwd=case)
+    run(["decomposePar"], cwd=case)
+    solver = mpirun(["hybridInterFoam"], case, 2, "log.hybridInterFoam")
+    assert solver.count("hybridSurface surface write:") == len(TIMES)
+    run(["reconstructPar"], cwd=case)
+    run(["hybridSurface", "-noZero"], cwd=case)
+
+    for t in TIMES:
+        fo_points, fo_tri, _ = surface(case, "surface", t)
+        ut_points, ut_tri, _ = surface(case, "hybridSurface", t)
+        fo_bad, fo_volume, fo_area = mesh_checks(
+            fo_points.astype(float), fo_tri)
+        _, ut_volume, ut_area = mesh_checks(ut_points.astype(float), ut_tri)
+        print(f"time {t}: {len(fo_tri)} / {len(ut_tri)} triangles, bad "
+              f"edges {fo_bad}, volume {fo_volume:.12e} / {ut_volume:.12e},"
+              f" area {fo_area:.12e} / {ut_area:.12e}")
+        assert fo_bad == 0
+        assert len(fo_tri) == len(ut_tri)
+        assert fo_volume == pytest.approx(ut_volume, rel=1e-10)
+        assert fo_area == pytest.approx(ut_area, rel=1e-10)
 
 
 def test_function_object_bad_setting(tmp_path):

@@ -31,8 +31,9 @@ Description
     and the series files hybridSurface.vtp.series, hybridSurface.vtu.series
     beside them, listing every time written so far.  Particles come from
     <time>/lagrangian/<cloud>/ (positions, and volume in m^3); a time
-    without them gives the grid-only surface.  Serial only: reconstruct a
-    decomposed case first.
+    without them gives the grid-only surface.  On a decomposed case run it
+    with mpirun and -parallel: one surface per time, merged on the master,
+    the same as the serial one on the reconstructed case.
 
 Usage
     \verbatim
@@ -83,14 +84,6 @@ int main(int argc, char *argv[])
     );
 
     #include "setRootCase.H"
-
-    if (Pstream::parRun())
-    {
-        FatalErrorInFunction
-            << "hybridSurface runs on the whole case: reconstruct a"
-            << " decomposed case (reconstructPar) and run it serially"
-            << exit(FatalError);
-    }
 
     #include "createTime.H"
 
@@ -169,7 +162,8 @@ int main(int argc, char *argv[])
         scalarField volumes;
 
         surface.readParticles(positions, cells, volumes);
-        Info<< "    particles              : " << positions.size()
+        Info<< "    particles              : "
+            << returnReduce(positions.size(), sumOp<label>())
             << " (cloud " << surface.cloudName() << ')' << nl;
 
         surface.update(alpha, positions, cells, volumes);

@@ -18,6 +18,11 @@ License
 #include "DynamicField.H"
 #include "foamVtkOutput.H"
 #include "OFstream.H"
+#include "syncTools.H"
+#include "globalMeshData.H"
+#include "treeBoundBox.H"
+#include "indexedOctree.H"
+#include "treeDataCell.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -57,7 +62,12 @@ namespace Foam
             }
         }
 
+        // The neighbours across processor faces (elsewhere: the cell)
+        scalarField nbrMax;
+        syncTools::swapBoundaryCellList(mesh, cellMax, nbrMax);
+
         const labelListList& cellCells = mesh.cellCells();
+        const cellList& meshCells = mesh.cells();
         scalarField sp(particleCells.size(), Zero);
         forAll(particleCells, parti)
         {
@@ -70,6 +80,13 @@ namespace Foam
             for (const label nbr : cellCells[celli])
             {
                 v = max(v, cellMax[nbr]);
+            }
+            for (const label facei : meshCells[celli])
+            {
+                if (!mesh.isInternalFace(facei))
+                {
+                    v = max(v, nbrMax[facei - mesh.nInternalFaces()]);
+                }
             }
             sp[parti] =
                 max(kernelScale*cbrt(v), cbrt(mesh.V()[celli])/r);
@@ -175,6 +192,114 @@ void Foam::fineLattice::cellsInBox
 
     // Leave the marks clean for the next walk (cost of this walk only)
     visited.unset(touched);
+}
+
+
+void Foam::fineLattice::gatherParticles
+(
+    const UList<point>& positions,
+    const labelUList& cells,
+    const scalarField& volumes,
+    const scalarField& spacing,
+    const scalarField& tentSpacing,
+    const labelUList& poly
+)
+{
+    if (!Pstream::parRun())
+    {
+        parts_ = positions;
+        partCells_ = cells;
+        partVolumes_ = volumes;
+        partSpacing_ = spacing;
+        partTentSpacing_ = tentSpacing;
+        partPoly_ = poly;
+        partOwned_.setSize(positions.size());
+        partOwned_ = true;
+        return;
+    }
+
+    const label nProcs = Pstream::nProcs();
+    const label me = Pstream::myProcNo();
+    List<pointField> allPositions(nProcs);
+    List<scalarField> allVolumes(nProcs);
+    List<scalarField> allSpacing(nProcs);
+    List<scalarField> allTent(nProcs);
+    List<labelList> allPoly(nProcs);
+    allPositions[me] = positions;
+    allVolumes[me] = volumes;
+    allSpacing[me] = spacing;
+    allTent[me] = tentSpacing;
+    allPoly[me] = poly;
+    Pstream::gatherList(allPositions);
+    Pstream::scatterList(allPositions);
+    Pstream::gatherList(allVolumes);
+    Pstream::scatterList(allVolumes);
+    Pstream::gatherList(allSpacing);
+    Pstream::scatterList(allSpacing);
+    Pstream::gatherList(allTent);
+    Pstream::scatterList(allTent);
+    Pstream::gatherList(allPoly);
+    Pstream::scatterList(allPoly);
+
+    label n = 0;
+    for (const pointField& pf : allPositions)
+    {
+        n += pf.size();
+    }
+    parts_.setSize(n);
+    partCells_.setSize(n);
+    partVolumes_.setSize(n);
+    partSpacing_.setSize(n);
+    partTentSpacing_.setSize(n);
+    partPoly_.setSize(n);
+    partOwned_.setSize(n);
+    partOwned_ = false;
+
+    label k = 0;
+    forAll(allPositions, proci)
+    {
+        forAll(allPositions[proci], i)
+        {
+            parts_[k] = allPositions[proci][i];
+            partCells_[k] = (proci == me ? cells[i] : -1);
+            partVolumes_[k] = allVolumes[proci][i];
+            partSpacing_[k] = allSpacing[proci][i];
+            partTentSpacing_[k] = allTent[proci][i];
+            partPoly_[k] = allPoly[proci][i];
+            partOwned_.set(k, proci == me);
+            ++k;
+        }
+    }
+}
+
+
+bool Foam::fineLattice::kernelCells
+(
+    const label parti,
+    DynamicList<label>& found,
+    bitSet& visited
+) const
+{
+    found.clear();
+    if (partPoly_[parti])
+    {
+        return false;
+    }
+    const point& x = parts_[parti];
+    const scalar H = kernelSupport*partSpacing_[parti];
+    const boundBox bb(x - vector::uniform(H), x + H*vector::one);
+    const label celli = partCells_[parti];
+
+    if (celli >= 0)
+    {
+        cellsInBox(celli, bb, found, visited);
+    }
+    else if (!partOwned_.test(parti) && bb.overlaps(localBounds_))
+    {
+        // Another processor's particle: the cells of this one in reach
+        found.append(mesh_.cellTree().findBox(treeBoundBox(bb)));
+    }
+    return found.size();
 }
 
 
@@ -388,16 +513,9 @@ void Foam::fineLattice::buildNodes()
                             ids[i + n1*j], ids[i + 1 + n1*j],
                             ids[i + 1 + n1*(j + 1)], ids[i + n1*(j + 1)]
                         };
-                        // Diagonal through the lowest node id, as the
+                        // Diagonal through the first corner, as the
                         // fine cubes of a hex neighbour cut this face
-                        label m = 0;
-                        for (label k = 1; k < 4; ++k)
-                        {
-                            if (q[k] < q[m])
-                            {
-                                m = k;
-                            }
-                        }
+                        const label m = first(q);
                         addTri(q[m], q[(m + 1) % 4], q[(m + 2) % 4]);
                         addTri(q[m], q[(m + 2) % 4], q[(m + 3) % 4]);
                     }
@@ -611,7 +729,16 @@ Foam::fineLattice::fineLattice
     conservationError_(0),
     nLostParticles_(0),
     polyLiquid_(),
-    tentFraction_()
+    tentFraction_(),
+    parts_(),
+    partCells_(),
+    partVolumes_(),
+    partSpacing_(),
+    partTentSpacing_(),
+    partPoly_(),
+    partOwned_(),
+    localBounds_(),
+    orderTol_(1e-10*mesh.bounds().mag())
 {
     if (r_ < 1)
     {
@@ -645,44 +772,69 @@ Foam::fineLattice::fineLattice
         }
     }
 
+    localBounds_ = boundBox(mesh_.points(), false);
+
+    // The particles with their kernel and tent spacings (computed where
+    // they are); in a parallel run every processor gets all of them, as
+    // kernels reach across processor boundaries
+    {
+        const scalarField spacing
+        (
+            kernelSpacings
+            (
+                mesh_, particleCell, particleVolumes, r_, kernelScale
+            )
+        );
+        const scalarField tentSpacing
+        (
+            kernelSpacings(mesh_, particleCell, particleVolumes, r_, 1)
+        );
+        labelList poly(particleCell.size(), 0);
+        FixedList<label, 8> c;
+        forAll(poly, parti)
+        {
+            const label celli = particleCell[parti];
+            poly[parti] = (celli >= 0 && !hexCorners(celli, c));
+        }
+        gatherParticles
+        (
+            particlePositions, particleCell, particleVolumes, spacing,
+            tentSpacing, poly
+        );
+    }
+
     // Cells within reach of a particle kernel
     bitSet particleCells(mesh_.nCells());
     bitSet visited(mesh_.nCells());
     DynamicList<label> found;
-    const scalarField spacing
-    (
-        kernelSpacings
-        (
-            mesh_, particleCell, particleVolumes, r_, kernelScale
-        )
-    );
-    forAll(particlePositions, parti)
+    forAll(parts_, parti)
     {
-        const label celli = particleCell[parti];
-        if (celli < 0)
+        if (!kernelCells(parti, found, visited))
         {
             continue;
         }
-        const point& x = particlePositions[parti];
-        const scalar sp = spacing[parti];
-        const scalar H = kernelSupport*sp;
-
-        found.clear();
-        cellsInBox(celli, boundBox(x - vector::uniform(H), x + H*vector::one),
-            found, visited);
-
         for (const label c : found)
         {
             particleCells.set(c);
         }
     }
 
-    // Particle cells and one layer of point neighbours around them, so the
-    // particle liquid stays clear of the unrefined cells
+    // Particle cells and one layer of point neighbours around them (also
+    // across processor boundaries), so the particle liquid stays clear of
+    // the unrefined cells
     const labelListList& pointCells = mesh_.pointCells();
+    labelList marked(mesh_.nPoints(), 0);
     for (const label celli : particleCells)
     {
         for (const label pointi : cellPoints[celli])
+        {
+            marked[pointi] = 1;
+        }
+    }
+    syncTools::syncPointList(mesh_, marked, maxEqOp<label>(), label(0));
+    forAll(marked, pointi)
+    {
+        if (marked[pointi])
         {
             for (const label nbr : pointCells[pointi])
             {
@@ -715,21 +867,18 @@ void Foam::fineLattice::interpolate(const volScalarField& alpha)
     {
         liquid += alpha[celli]*V[celli];
     }
-    const scalar fine = sum(gridFraction_*volumes_);
+    reduce(liquid, sumOp<scalar>());
+    const scalar fine = gSum(gridFraction_*volumes_);
     conservationError_ = (fine - liquid)/max(liquid, VSMALL);
 }
 
 
-void Foam::fineLattice::splat
-(
-    const UList<point>& particlePositions,
-    const labelUList& particleCells,
-    const scalarField& particleVolumes,
-    const scalar kernelScale
-)
+void Foam::fineLattice::splat()
 {
     particleFraction_.setSize(points_.size());
     particleFraction_ = Zero;
+    tentFraction_.setSize(points_.size());
+    tentFraction_ = Zero;
     nLostParticles_ = 0;
 
     labelList refinedIndex(mesh_.nCells(), -1);
@@ -746,52 +895,30 @@ void Foam::fineLattice::splat
     }
     polyLiquid_.setSize(nonHexActive_.size());
     polyLiquid_ = Zero;
-    tentFraction_.setSize(points_.size());
-    tentFraction_ = Zero;
-    const scalarField tentSpacing
-    (
-        kernelSpacings(mesh_, particleCells, particleVolumes, r_, 1)
-    );
-    DynamicList<scalar> tents;
 
     labelList stamp(points_.size(), -1);
     bitSet visited(mesh_.nCells());
     DynamicList<label> found;
     DynamicList<label> nodes;
     DynamicList<scalar> weights;
-    const scalarField spacing
-    (
-        kernelSpacings
-        (
-            mesh_, particleCells, particleVolumes, r_, kernelScale
-        )
-    );
+    DynamicList<scalar> tents;
 
-    forAll(particlePositions, parti)
+    // The nodes of this processor in reach of particle parti, with the
+    // kernel and tent weights and their sums times the dual volumes
+    auto collect = [&](const label parti, scalar& sumWV, scalar& sumTV)
     {
-        const label celli = particleCells[parti];
-        if (celli < 0)
-        {
-            ++nLostParticles_;
-            continue;
-        }
-        if (polyIndex[celli] >= 0)
-        {
-            polyLiquid_[polyIndex[celli]] += particleVolumes[parti];
-            continue;
-        }
-        const point& x = particlePositions[parti];
-        const scalar sp = spacing[parti];
-        const scalar H = kernelSupport*sp;
-
-        found.clear();
-        cellsInBox(celli, boundBox(x - vector::uniform(H), x + H*vector::one),
-            found, visited);
-
         nodes.clear();
         weights.clear();
         tents.clear();
-        scalar sumWV = 0;
+        sumWV = 0;
+        sumTV = 0;
+        if (!kernelCells(parti, found, visited))
+        {
+            return;
+        }
+        const point& x = parts_[parti];
+        const scalar sp = partSpacing_[parti];
+        const scalar a = partTentSpacing_[parti];
         for (const label c : found)
         {
             const label ci = refinedIndex[c];
@@ -812,46 +939,78 @@ void Foam::fineLattice::splat
                     bspline2(d.x())*bspline2(d.y())*bspline2(d.z());
                 if (w > 0)
                 {
+                    const vector e = (points_[n] - x)/a;
+                    const scalar t =
+                        max(1 - mag(e.x()), 0)*max(1 - mag(e.y()), 0)
+                       *max(1 - mag(e.z()), 0);
                     nodes.append(n);
                     weights.append(w);
-                    tents.append(0);
+                    tents.append(t);
                     sumWV += w*volumes_[n];
+                    sumTV += t*volumes_[n];
                 }
             }
         }
+    };
 
-        if (sumWV <= 0)
+    // Kernel sums: over all processors' nodes in a parallel run (the
+    // dual volumes of nodes on processor faces are split between them)
+    const label nParts = parts_.size();
+    scalarField sumWV(nParts, Zero);
+    scalarField sumTV(nParts, Zero);
+    const bool twoPass = Pstream::parRun();
+    if (twoPass)
+    {
+        forAll(parts_, parti)
+        {
+            collect(parti, sumWV[parti], sumTV[parti]);
+        }
+        Pstream::listCombineGather(sumWV, plusEqOp<scalar>());
+        Pstream::listCombineScatter(sumWV);
+        Pstream::listCombineGather(sumTV, plusEqOp<scalar>());
+        Pstream::listCombineScatter(sumTV);
+        stamp = -1;
+    }
+
+    forAll(parts_, parti)
+    {
+        const label celli = partCells_[parti];
+        const bool owned = partOwned_.test(parti);
+        if (owned && celli < 0)
         {
             ++nLostParticles_;
             continue;
         }
+        if (partPoly_[parti])
+        {
+            if (owned)
+            {
+                polyLiquid_[polyIndex[celli]] += partVolumes_[parti];
+            }
+            continue;
+        }
 
-        const scalar scale = particleVolumes[parti]/sumWV;
+        scalar wv, tv;
+        collect(parti, wv, tv);
+        if (twoPass)
+        {
+            wv = sumWV[parti];
+            tv = sumTV[parti];
+        }
+        if (wv <= 0)
+        {
+            nLostParticles_ += owned;
+            continue;
+        }
+
+        // The kernel carries the particle's volume; so does the tent, the
+        // liquid the volume matching aims at, with short tails
+        const scalar scale = partVolumes_[parti]/wv;
+        const scalar tentScale = tv > 0 ? partVolumes_[parti]/tv : 0;
         forAll(nodes, i)
         {
             particleFraction_[nodes[i]] += scale*weights[i];
-        }
-
-        // The same volume by a tent of the particle spacing: the liquid
-        // the volume matching aims at, with short tails
-        const scalar a = tentSpacing[parti];
-        scalar sumTV = 0;
-        forAll(nodes, i)
-        {
-            const vector d = (points_[nodes[i]] - x)/a;
-            const scalar w =
-                max(1 - mag(d.x()), 0)*max(1 - mag(d.y()), 0)
-               *max(1 - mag(d.z()), 0);
-            tents[i] = w;
-            sumTV += w*volumes_[nodes[i]];
-        }
-        if (sumTV > 0)
-        {
-            forAll(nodes, i)
-            {
-                tentFraction_[nodes[i]] +=
-                    particleVolumes[parti]/sumTV*tents[i];
-            }
+            tentFraction_[nodes[i]] += tentScale*tents[i];
         }
     }
 }
@@ -918,7 +1077,20 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
     // and the same with the particles' tent splat, the matching's target
     scalarField targetLiquid(cells_.size());
     // (calculated patches: the case's boundary conditions, e.g. inletOutlet
-    // needing phi, are not evaluated; values are set below)
+    // needing phi, are not evaluated; values are set below; processor
+    // patches stay coupled)
+    wordList alphaTotalTypes
+    (
+        alpha.boundaryField().size(),
+        calculatedFvPatchScalarField::typeName
+    );
+    forAll(alphaTotalTypes, patchi)
+    {
+        if (alpha.boundaryField()[patchi].coupled())
+        {
+            alphaTotalTypes[patchi] = alpha.boundaryField()[patchi].type();
+        }
+    }
     volScalarField alphaTotal
     (
         IOobject
@@ -932,7 +1104,7 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
         ),
         mesh_,
         dimensionedScalar(dimless, Zero),
-        calculatedFvPatchScalarField::typeName
+        alphaTotalTypes
     );
     alphaTotal.primitiveFieldRef() = alpha.primitiveField();
     forAll(cells_, ci)
@@ -973,6 +1145,10 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
     {
         fvPatchScalarField& pt = alphaTotal.boundaryFieldRef()[patchi];
         const fvPatchScalarField& pa = alpha.boundaryField()[patchi];
+        if (pt.coupled())
+        {
+            continue;
+        }
         const labelUList& faceCells = pt.patch().faceCells();
         forAll(pt, facei)
         {
@@ -984,6 +1160,8 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
             );
         }
     }
+
+    alphaTotal.correctBoundaryConditions();
 
     // The particles predominate: their own fraction is kept and the grid
     // interpolant of all the liquid (grid plus particles, so the two meet
@@ -1017,6 +1195,7 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
                 share[pointi] = 1;
             }
         }
+        syncTools::syncPointList(mesh_, share, maxEqOp<scalar>(), 0.0);
 
         scalarField gTotal;
         scalarField gShare;
@@ -1031,21 +1210,103 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
         }
     }
 
-    if (!matchVolume || cells_.empty())
+    if (!matchVolume || returnReduce(cells_.empty(), andOp<bool>()))
     {
         return tf;
     }
 
     // Per point: the level theta at which the field encloses the liquid of
     // the cells around the point (bisection on ns^3 samples per
-    // cell), for the points whose cells the 0.5 level passes through
+    // cell), for the points whose cells the 0.5 level passes through.
+    // Points on processor boundaries have their cells on several
+    // processors: their samples stay where they are and the sums of the
+    // bisection are summed across (syncPointList).
     const label ns = max(label(6), r_);
     const label ns3 = ns*ns*ns;
     DynamicList<scalar> values;
     DynamicList<scalar> weights;
 
+    // The samples of this processor's cells around a point
+    auto sampleAround = [&]
+    (
+        const label pointi,
+        DynamicList<scalar>& vals,
+        DynamicList<scalar>& wts,
+        scalar& target,
+        scalar& fMin,
+        scalar& fMax
+    )
+    {
+        for (const label celli : pointCells[pointi])
+        {
+            const label cj = refinedIndex[celli];
+            target += targetLiquid[cj];
+            const scalar w = V[celli]/ns3;
+            for (label k = 0; k < ns; ++k)
+            {
+                for (label j = 0; j < ns; ++j)
+                {
+                    for (label i = 0; i < ns; ++i)
+                    {
+                        const scalar v = sample
+                        (
+                            cj, f,
+                            (i + 0.5)/ns, (j + 0.5)/ns, (k + 0.5)/ns
+                        );
+                        vals.append(v);
+                        wts.append(w);
+                        fMin = min(fMin, v);
+                        fMax = max(fMax, v);
+                    }
+                }
+            }
+        }
+    };
+
+    // Volume above level t, every sample spread uniformly over one sample
+    // step eps of the field's range (exact for a field linear across the
+    // patch of 2 ns samples)
+    auto above = [](const UList<scalar>& vals, const UList<scalar>& wts,
+        const scalar t, const scalar eps)
+    {
+        scalar a = 0;
+        forAll(vals, si)
+        {
+            a += wts[si]*min(max(0.5 + (vals[si] - t)/eps, 0), 1);
+        }
+        return a;
+    };
+
     scalarField shift(nPoints, Zero);
     bitSet done(nPoints);
+
+    bitSet coupled(nPoints);
+    if (Pstream::parRun())
+    {
+        coupled.set(mesh_.globalData().coupledPatch().meshPoints());
+    }
+    labelList coupledRefined(nPoints, 1);
+    for (const label pointi : coupled)
+    {
+        for (const label celli : pointCells[pointi])
+        {
+            if (refinedIndex[celli] < 0)
+            {
+                coupledRefined[pointi] = 0;
+            }
+        }
+    }
+    syncTools::syncPointList
+    (
+        mesh_, coupledRefined, minEqOp<label>(), label(1)
+    );
+    scalarField cTarget(nPoints, Zero);
+    scalarField cMin(nPoints, GREAT);
+    scalarField cMax(nPoints, -GREAT);
+    labelList slot(nPoints, -1);
+    DynamicList<label> slotPoints;
+    DynamicList<DynamicList<scalar>> slotValues;
+    DynamicList<DynamicList<scalar>> slotWeights;
 
     forAll(cells_, ci)
     {
@@ -1056,6 +1317,23 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
                 continue;
             }
             done.set(pointi);
+
+            if (coupled.test(pointi))
+            {
+                if (coupledRefined[pointi])
+                {
+                    slot[pointi] = slotPoints.size();
+                    slotPoints.append(pointi);
+                    slotValues.append(DynamicList<scalar>());
+                    slotWeights.append(DynamicList<scalar>());
+                    sampleAround
+                    (
+                        pointi, slotValues.last(), slotWeights.last(),
+                        cTarget[pointi], cMin[pointi], cMax[pointi]
+                    );
+                }
+                continue;
+            }
 
             bool allRefined = true;
             for (const label celli : pointCells[pointi])
@@ -1072,52 +1350,19 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
             scalar target = 0;
             scalar fMin = GREAT;
             scalar fMax = -GREAT;
-            for (const label celli : pointCells[pointi])
-            {
-                const label cj = refinedIndex[celli];
-                target += targetLiquid[cj];
-                const scalar w = V[celli]/ns3;
-                for (label k = 0; k < ns; ++k)
-                {
-                    for (label j = 0; j < ns; ++j)
-                    {
-                        for (label i = 0; i < ns; ++i)
-                        {
-                            const scalar v = sample
-                            (
-                                cj, f,
-                                (i + 0.5)/ns, (j + 0.5)/ns, (k + 0.5)/ns
-                            );
-                            values.append(v);
-                            weights.append(w);
-                            fMin = min(fMin, v);
-                            fMax = max(fMax, v);
-                        }
-                    }
-                }
-            }
+            sampleAround(pointi, values, weights, target, fMin, fMax);
             if (fMin >= 0.5 || fMax <= 0.5)
             {
                 continue;
             }
 
-            // Bisection on the volume above theta, every sample spread
-            // uniformly over one sample step of the field's range (exact
-            // for a field linear across the patch of 2 ns samples)
             const scalar eps = max(fMax - fMin, SMALL)/(2*ns);
             scalar t0 = fMin - eps;
             scalar t1 = fMax + eps;
             for (label iter = 0; iter < 40; ++iter)
             {
                 const scalar t = 0.5*(t0 + t1);
-                scalar above = 0;
-                forAll(values, si)
-                {
-                    above +=
-                        weights[si]
-                       *min(max(0.5 + (values[si] - t)/eps, 0), 1);
-                }
-                if (above > target)
+                if (above(values, weights, t, eps) > target)
                 {
                     t0 = t;
                 }
@@ -1128,6 +1373,69 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
             }
             const scalar theta = 0.5*(t0 + t1);
 
+            shift[pointi] = min(max(0.5 - theta, -1), 1);
+        }
+    }
+
+    if (Pstream::parRun())
+    {
+        syncTools::syncPointList(mesh_, cTarget, plusEqOp<scalar>(), 0.0);
+        syncTools::syncPointList(mesh_, cMin, minEqOp<scalar>(), GREAT);
+        syncTools::syncPointList(mesh_, cMax, maxEqOp<scalar>(), -GREAT);
+
+        // The same bisection on every processor holding the point
+        scalarField t0(nPoints, Zero);
+        scalarField t1(nPoints, Zero);
+        scalarField eps(nPoints, Zero);
+        bitSet candidate(nPoints);
+        for (const label pointi : coupled)
+        {
+            if
+            (
+                coupledRefined[pointi]
+             && cMin[pointi] < 0.5 && cMax[pointi] > 0.5
+            )
+            {
+                candidate.set(pointi);
+                eps[pointi] =
+                    max(cMax[pointi] - cMin[pointi], SMALL)/(2*ns);
+                t0[pointi] = cMin[pointi] - eps[pointi];
+                t1[pointi] = cMax[pointi] + eps[pointi];
+            }
+        }
+        scalarField aboveT(nPoints);
+        for (label iter = 0; iter < 40; ++iter)
+        {
+            aboveT = Zero;
+            forAll(slotPoints, sloti)
+            {
+                const label pointi = slotPoints[sloti];
+                if (candidate.test(pointi))
+                {
+                    aboveT[pointi] = above
+                    (
+                        slotValues[sloti], slotWeights[sloti],
+                        0.5*(t0[pointi] + t1[pointi]), eps[pointi]
+                    );
+                }
+            }
+            syncTools::syncPointList(mesh_, aboveT, plusEqOp<scalar>(), 0.0);
+            for (const label pointi : candidate)
+            {
+                const scalar t = 0.5*(t0[pointi] + t1[pointi]);
+                if (aboveT[pointi] > cTarget[pointi])
+                {
+                    t0[pointi] = t;
+                }
+                else
+                {
+                    t1[pointi] = t;
+                }
+            }
+        }
+        for (const label pointi : candidate)
+        {
+            const scalar theta = 0.5*(t0[pointi] + t1[pointi]);
             shift[pointi] = min(max(0.5 - theta, -1), 1);
         }
     }
@@ -1150,7 +1458,7 @@ Foam::scalar Foam::fineLattice::particleVolume() const
     {
         s += particleFraction_[n]*volumes_[n];
     }
-    return s;
+    return returnReduce(s, sumOp<scalar>());
 }
 
 

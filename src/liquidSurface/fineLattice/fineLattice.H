@@ -92,11 +92,18 @@ Description
     Points that touch unrefined cells get no offset, so the blocks agree
     with the constant fields of the unrefined cells next to them.
 
+    Parallel runs: every processor builds the lattice of its own cells;
+    the particles are gathered to all (kernels cross processor faces),
+    each kernel is normalised over the processors' nodes together, the
+    point-neighbour layers and the volume matching of points on processor
+    faces are synchronised (syncTools), so each processor's nodes carry the
+    serial run's values to round-off.
+
 Usage
     \verbatim
-    fineLattice lattice(mesh, 4, alpha, positions, cells, volumes, 1.0);
+    fineLattice lattice(mesh, 4, alpha, positions, cells, volumes, 2.5);
     lattice.interpolate(alpha);
-    lattice.splat(positions, cells, volumes, 1.0);
+    lattice.splat();
     tmp<scalarField> f = lattice.fraction(alpha, true);
     \endverbatim
 
@@ -203,6 +210,24 @@ private:
         //  spacing (short tails): the liquid the volume matching aims at
         scalarField tentFraction_;
 
+        //- The particles: positions, cells (-1: not on this processor),
+        //  volumes, kernel and tent spacings, in a non-hex cell (0/1),
+        //  and whether this processor holds them.  In a parallel run
+        //  every processor has all of them (kernels cross processors).
+        pointField parts_;
+        labelList partCells_;
+        scalarField partVolumes_;
+        scalarField partSpacing_;
+        scalarField partTentSpacing_;
+        labelList partPoly_;
+        bitSet partOwned_;
+
+        //- Bounding box of this processor's mesh
+        boundBox localBounds_;
+
+        //- Coordinates closer than this are equal in before()
+        scalar orderTol_;
+
 
     // Private Member Functions
 
@@ -230,6 +255,26 @@ private:
 
         //- Build nodes (ids, positions, dual volumes) of the active cells
         void buildNodes();
+
+        //- Store the particles (in a parallel run: all processors')
+        void gatherParticles
+        (
+            const UList<point>& positions,
+            const labelUList& cells,
+            const scalarField& volumes,
+            const scalarField& spacing,
+            const scalarField& tentSpacing,
+            const labelUList& poly
+        );
+
+        //- Cells of this processor within a particle's kernel support;
+        //  false if none (or the particle is in a non-hex cell)
+        bool kernelCells
+        (
+            const label parti,
+            DynamicList<label>& found,
+            bitSet& visited
+        ) const;
 
         //- Set the centre nodes of the non-hex cells to cell values
         void setCentres(const scalarField& cellValues, scalarField& f) const;
@@ -265,14 +310,9 @@ public:
             //- Step 1: interpolate the grid volume fraction
             void interpolate(const volScalarField& alpha);
 
-            //- Step 2: splat the particle volumes
-            void splat
-            (
-                const UList<point>& particlePositions,
-                const labelUList& particleCells,
-                const scalarField& particleVolumes,
-                const scalar kernelScale
-            );
+            //- Step 2: splat the volumes of the particles given to the
+            //  constructor
+            void splat();
 
             //- Combined fraction, the particles predominating, optionally
             //  with the level offset that matches the liquid per cell
@@ -322,6 +362,37 @@ public:
             const FixedList<label, 8>& corners(const label i) const
             {
                 return corners_[i];
+            }
+
+            //- Node a before node b: lexicographic in position, with a
+            //  round-off tolerance.  Fine faces are cut along the diagonal
+            //  through their first corner in this order, the same from
+            //  either side and on any processor (node ids are not).
+            bool before(const label a, const label b) const
+            {
+                for (direction d = 0; d < 3; ++d)
+                {
+                    const scalar diff = points_[a][d] - points_[b][d];
+                    if (mag(diff) > orderTol_)
+                    {
+                        return diff < 0;
+                    }
+                }
+                return false;
+            }
+
+            //- Index (0-3) of the first of four nodes in before() order
+            label first(const label q[4]) const
+            {
+                label m = 0;
+                for (label k = 1; k < 4; ++k)
+                {
+                    if (before(q[k], q[m]))
+                    {
+                        m = k;
+                    }
+                }
+                return m;
             }
 
             //- Node of a key (sorted (point, weight) pairs, weights summing

@@ -18,6 +18,8 @@ License
 #include "foamVtkSurfaceWriter.H"
 #include "foamVtkOutput.H"
 #include "OFstream.H"
+#include "mergePoints.H"
+#include "Pstream.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -277,16 +279,14 @@ Foam::latticeIsoSurface::latticeIsoSurface
 
                     for (const auto& fc : cubeFaces)
                     {
-                        // Cut the face along the diagonal through the
-                        // corner with the lowest node id
-                        label s = 0;
-                        for (label q = 1; q < 4; ++q)
+                        // Cut the face along the diagonal through its
+                        // first corner (fineLattice::before)
+                        const label q[4] =
                         {
-                            if (corner[fc[q]].id < corner[fc[s]].id)
-                            {
-                                s = q;
-                            }
-                        }
+                            corner[fc[0]].id, corner[fc[1]].id,
+                            corner[fc[2]].id, corner[fc[3]].id
+                        };
+                        const label s = lattice.first(q);
                         const tetVertex& a = corner[fc[s]];
                         const tetVertex& b = corner[fc[(s + 1) % 4]];
                         const tetVertex& c = corner[fc[(s + 2) % 4]];
@@ -329,6 +329,11 @@ Foam::latticeIsoSurface::latticeIsoSurface
 
     cutter.transfer(points_, faces_);
 
+    if (Pstream::parRun())
+    {
+        gatherMerge(lattice.mesh().bounds().mag());
+    }
+
     faceNormals_.setSize(faces_.size());
     pointNormals_.setSize(points_.size());
     pointNormals_ = Zero;
@@ -343,6 +348,75 @@ Foam::latticeIsoSurface::latticeIsoSurface
         }
     }
     pointNormals_ /= max(mag(pointNormals_), VSMALL);
+}
+
+
+void Foam::latticeIsoSurface::gatherMerge(const scalar length)
+{
+    const label nProcs = Pstream::nProcs();
+    const label me = Pstream::myProcNo();
+    List<pointField> allPoints(nProcs);
+    List<faceList> allFaces(nProcs);
+    allPoints[me].transfer(points_);
+    allFaces[me].transfer(faces_);
+    Pstream::gatherList(allPoints);
+    Pstream::gatherList(allFaces);
+
+    if (!Pstream::master())
+    {
+        points_.clear();
+        faces_.clear();
+        return;
+    }
+
+    label nPoints = 0;
+    label nFaces = 0;
+    forAll(allPoints, proci)
+    {
+        nPoints += allPoints[proci].size();
+        nFaces += allFaces[proci].size();
+    }
+    pointField pts(nPoints);
+    faceList fcs(nFaces);
+    nPoints = 0;
+    nFaces = 0;
+    forAll(allPoints, proci)
+    {
+        for (const point& p : allPoints[proci])
+        {
+            pts[nPoints++] = p;
+        }
+        for (const face& f : allFaces[proci])
+        {
+            face& g = fcs[nFaces++];
+            g = f;
+            for (label& pointi : g)
+            {
+                pointi += nPoints - allPoints[proci].size();
+            }
+        }
+    }
+
+    // The pieces meet on the processor faces, where both computed the
+    // same crossing points from the same node values (to round-off)
+    labelList pointMap;
+    const label nUnique = Foam::mergePoints(pts, 1e-13*length, false,
+        pointMap);
+    points_.setSize(nUnique);
+    forAll(pts, pointi)
+    {
+        points_[pointMap[pointi]] = pts[pointi];
+    }
+    DynamicList<face> kept(fcs.size());
+    for (face& f : fcs)
+    {
+        inplaceRenumber(pointMap, f);
+        if (f[0] != f[1] && f[1] != f[2] && f[2] != f[0])
+        {
+            kept.append(f);
+        }
+    }
+    faces_.transfer(kept);
 }
 
 
@@ -456,14 +530,7 @@ void Foam::latticeIsoSurface::closeBoundary
                             nodeAt(p, q), nodeAt(p + 1, q),
                             nodeAt(p + 1, q + 1), nodeAt(p, q + 1)
                         };
-                        label m = 0;
-                        for (label k = 1; k < 4; ++k)
-                        {
-                            if (quad[k] < quad[m])
-                            {
-                                m = k;
-                            }
-                        }
+                        const label m = lattice.first(quad);
                         vertex(quad[m], tv[0]);
                         vertex(quad[(m + 1) % 4], tv[1]);
                         vertex(quad[(m + 2) % 4], tv[2]);

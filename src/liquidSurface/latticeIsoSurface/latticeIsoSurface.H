@@ -31,8 +31,10 @@ Description
     Here every fine cube is split into 12 tetrahedra: its centre (value: the
     mean of its corners, exact for the trilinear field) joined to the two
     triangles of each face, the face cut along the diagonal through its
-    corner with the lowest node id.  Neighbouring cubes, also across coarse
-    cells of any orientation, therefore cut their common face the same way,
+    first corner in fineLattice::before order (by position, so the same on
+    any processor).  Neighbouring cubes, also across coarse cells of any
+    orientation and processor boundaries, therefore cut their common face
+    the same way,
     and a tetrahedron has no ambiguous case: the surface has no holes and
     no cracks, and no case table is needed.  Crossing points are shared
     through the (node, node) edge key, so every surface edge belongs to
@@ -96,6 +98,11 @@ class latticeIsoSurface
 
 
     // Private Member Functions
+
+        //- Parallel run: the processors' pieces on the master, merged into
+        //  one surface (points closer than 1e-13 length joined); empty on
+        //  the other processors
+        void gatherMerge(const scalar length);
 
         //- Cap the surface on the boundary patches (not coupled ones)
         //  where the liquid meets them

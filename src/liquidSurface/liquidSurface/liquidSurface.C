@@ -102,7 +102,7 @@ void Foam::liquidSurface::update
         )
     );
     lattice_->interpolate(alpha);
-    lattice_->splat(particlePositions, cells, particleVolumes, kernelScale_);
+    lattice_->splat();
 
     fraction_ = lattice_->fraction(alpha, matchVolume_);
     cellFraction_ = alpha.primitiveField();
@@ -128,28 +128,38 @@ void Foam::liquidSurface::report(Ostream& os) const
     const fineLattice& lat = *lattice_;
     const latticeIsoSurface& surf = *surface_;
 
-    os  << "    refined cells          : " << lat.cells().size()
-        << " of " << mesh_.nCells() << nl
-        << "    fine nodes             : " << lat.points().size() << nl
+    os  << "    refined cells          : "
+        << returnReduce(lat.cells().size(), sumOp<label>())
+        << " of " << returnReduce(mesh_.nCells(), sumOp<label>()) << nl
+        << "    fine nodes             : "
+        << returnReduce(lat.points().size(), sumOp<label>());
+    if (Pstream::parRun())
+    {
+        os  << " (those on processor faces counted on each side)";
+    }
+    os  << nl
         << "    grid conservation error: " << lat.conservationError() << nl
         << "    particle volume splat  : " << lat.particleVolume() << nl
         << "    triangles              : " << surf.faces().size() << nl
         << "    enclosed volume, area  : " << surf.volume() << ' '
         << surf.area() << endl;
 
-    if (lat.nonHexActiveCells().size())
+    const label nNonHex =
+        returnReduce(lat.nonHexActiveCells().size(), sumOp<label>());
+    const label nLost = returnReduce(lat.nLostParticles(), sumOp<label>());
+    if (nNonHex)
     {
         WarningInFunction
-            << lat.nonHexActiveCells().size()
+            << nNonHex
             << " active cells are not hexahedra: they are not refined,"
             << " the surface runs through them on the coarse field"
             << " (cell value at the centre, point values on the faces)"
             << endl;
     }
-    if (lat.nLostParticles())
+    if (nLost)
     {
         WarningInFunction
-            << lat.nLostParticles() << " particles are outside the mesh or"
+            << nLost << " particles are outside the mesh or"
             << " have no hexahedral cell within reach: not splatted" << endl;
     }
 }
@@ -165,7 +175,9 @@ void Foam::liquidSurface::readParticles
     const fileName cloudDir =
         mesh_.time().timePath()/cloud::prefix/cloudName_;
 
-    if (!isFile(cloudDir/"positions"))
+    // "positions" (barycentric with cells) or "coordinates" (as
+    // decomposePar and newer writers leave them)
+    if (!isFile(cloudDir/"positions") && !isFile(cloudDir/"coordinates"))
     {
         return;
     }
@@ -210,20 +222,26 @@ Foam::fileName Foam::liquidSurface::write
     const bool writeLattice
 ) const
 {
-    mkDir(dir/t.name());
+    // The surface (merged on the master in a parallel run) from the
+    // master; the lattice files per processor, suffixed by its number
     const fileName vtp = dir/t.name()/"hybridSurface.vtp";
-
-    surface().write(vtp, t);
-    surface().writeVtu(dir/t.name()/"hybridSurface.vtu");
-
-    writeSeries(dir, "vtp");
-    writeSeries(dir, "vtu");
+    const word suffix =
+        Pstream::parRun() ? "_" + Foam::name(Pstream::myProcNo()) : "";
+    if (Pstream::master())
+    {
+        mkDir(dir/t.name());
+        surface().write(vtp, t);
+        surface().writeVtu(dir/t.name()/"hybridSurface.vtu");
+        writeSeries(dir, "vtp");
+        writeSeries(dir, "vtu");
+    }
+    mkDir(dir/t.name());
 
     if (writeLattice)
     {
         lattice().writeVtu
         (
-            dir/t.name()/"hybridSurfaceLattice.vtu",
+            dir/t.name()/"hybridSurfaceLattice" + suffix + ".vtu",
             fraction()
         );
     }
@@ -240,7 +258,10 @@ Foam::fileName Foam::liquidSurface::write
         }
         else
         {
-            image.write(dir/t.name()/"hybridSurfaceLattice.vti");
+            image.write
+            (
+                dir/t.name()/"hybridSurfaceLattice" + suffix + ".vti"
+            );
             Info<< "    lattice image          : " << image.size()[0]
                 << 'x' << image.size()[1] << 'x' << image.size()[2]
                 << " points, spacing " << image.spacing();

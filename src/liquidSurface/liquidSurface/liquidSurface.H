@@ -145,6 +145,16 @@ public:
             return isoValue_;
         }
 
+        scalar kernelScale() const
+        {
+            return kernelScale_;
+        }
+
+        bool matchVolume() const
+        {
+            return matchVolume_;
+        }
+
         //- Run the three steps for a volume fraction and particles
         //  (cell -1: the particle is located here)
         void update

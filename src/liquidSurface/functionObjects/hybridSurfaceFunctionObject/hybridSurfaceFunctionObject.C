@@ -89,15 +89,6 @@ hybridSurfaceFunctionObject
         runTime.globalPath()/functionObject::outputPrefix/name
     )
 {
-    if (Pstream::parRun())
-    {
-        FatalErrorInFunction
-            << "Function object " << name << " (hybridSurface) runs on the"
-            << " whole case only: in a parallel run it is not made; run the"
-            << " hybridSurface utility on the reconstructed case instead"
-            << exit(FatalError);
-    }
-
     read(dict);
 }
 
@@ -144,7 +135,8 @@ bool Foam::functionObjects::hybridSurfaceFunctionObject::write()
     readParticles(positions, cells, volumes);
 
     Log << type() << ' ' << name() << " write:" << nl
-        << "    particles              : " << positions.size()
+        << "    particles              : "
+        << returnReduce(positions.size(), sumOp<label>())
         << " (cloud " << surface.cloudName() << ')' << nl;
 
     surface.update(*alphaPtr, positions, cells, volumes);

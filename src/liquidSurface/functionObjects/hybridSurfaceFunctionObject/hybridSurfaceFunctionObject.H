@@ -45,8 +45,9 @@ Description
     stops the run.  The start time is not written (function objects do not
     write at the start); run the utility on it.
 
-    Serial only, like the utility: in a parallel run the function object is
-    not constructed (the solver warns and runs on without it).
+    In a parallel run every processor reads its own particles, the
+    surface is made in pieces and merged on the master into one surface
+    per time (see liquidSurface).
 
 Usage
     In system/controlDict:
