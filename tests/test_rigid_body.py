@@ -3,7 +3,8 @@ sphere in a mesh one cell deep is a circular cylinder along z, radius 12.5
 mm = five cells), moved by the fvOption rigidBodyPenalisation of
 src/rigidBodies: neutral buoyancy stays put, a heavy body sinks, a light
 one rises and bobs at the surface without spinning and floats at the
-draught of Archimedes, prescribed motion is exact, a body
+draught of Archimedes, prescribed motion is exact, the viscous torque
+of a turning cylinder is Stokes', a body
 falling in from the air keeps little liquid inside it, bad input names the
 entry, and a restart continues the body's state."""
 
@@ -250,6 +251,28 @@ def test_prescribed_motion_is_exact(tmp_path):
     outside = (np.abs(lx) > 0.01 + 0.0025) | (np.abs(ly) > 0.005 + 0.0025)
     chi = chi.reshape(64, 40)
     assert np.all(chi[inside] == 1) and np.all(chi[outside] == 0)
+
+
+def test_rotating_cylinder_viscous_torque(tmp_path):
+    """The torque of the stress on the body: a cylinder turned at 2 rad/s
+    (prescribed) in a liquid of nu 1e-2 (Re = omega r^2/nu = 0.03) comes
+    to the steady Stokes torque 4 pi mu omega r^2 per unit length (times
+    R^2/(R^2 - r^2) = 1.05 for walls R ~ 0.05 m away), with its sign;
+    the pressure gives no torque on a circle."""
+    omega, nu = 2.0, 1e-2
+    case = make_case(tmp_path, end=0.4, write=0.2, mode="prescribed",
+                     angularVelocity=[0, 0, omega])
+    FoamFile(case / "constant" / "transportProperties")["water"]["nu"] = nu
+    run(["hybridInterFoam"], case)
+    b = body_log(case)
+    stokes = -4 * np.pi * 1000 * nu * omega * RADIUS**2 * 0.0025
+    late = b["time"] > 0.3
+    ratio = b["Tz"][late].mean() / stokes
+    print(f"rotating cylinder: torque {b['Tz'][-1]:.4e} N m, Stokes "
+          f"{stokes:.4e}: ratio {ratio:.3f} (change over the last 0.1 s "
+          f"{b['Tz'][late][-1] / b['Tz'][late][0] - 1:+.3f})")
+    assert 0.9 < ratio < 1.2
+    assert np.abs(b["Tx"]).max() == 0 and np.abs(b["Ty"]).max() == 0
 
 
 def test_alpha_inside_falling_body_stays_small(tmp_path):

@@ -291,6 +291,13 @@ public:
                 return emptyDir_;
             }
 
+            //- Half width h of the smoothing of chi in a cell [m]: chi goes
+            //  from 1 to 0 for signed distances from -h to h
+            scalar smoothingHalfWidth(const label celli) const
+            {
+                return 0.5*smoothingWidth_*cellWidth_[celli];
+            }
+
 
         // Geometry (at the current state unless given)
 

@@ -14,6 +14,7 @@ License
 #include "fvMatrices.H"
 #include "fvmSup.H"
 #include "fvcGrad.H"
+#include "mathematicalConstants.H"
 #include "gravityMeshObject.H"
 #include "zeroGradientFvPatchFields.H"
 #include "quaternion.H"
@@ -73,6 +74,7 @@ Foam::vector Foam::fv::rigidBodyPenalisation::surfaceTorque
     const scalarField& V = mesh_.V().field();
     const rigidBody::kinematics& k = body_->current();
     const bodyShape& shape = body_->shape();
+    const scalar R = shape.boundingRadius();
 
     const volVectorField gradChi(fvc::grad(chi_));
     const volTensorField gradU(fvc::grad(U));
@@ -80,19 +82,38 @@ Foam::vector Foam::fv::rigidBodyPenalisation::surfaceTorque
     vector T(Zero);
     forAll(C, celli)
     {
+        const vector r(body_->arm(C[celli], k));
+        const scalar h = body_->smoothingHalfWidth(celli);
+        if (magSqr(r) > sqr(R + 6*h))
+        {
+            continue;
+        }
+        const point x(k.Q.T() & r);
+        const vector n(k.Q & shape.outwardNormal(x));
+
+        // Pressure on the smoothed surface: -grad(chi) dV is its area
+        // element, along the shape's own normal, so that the pressure has
+        // no torque on a sphere whatever the grid
         const vector& gc = gradChi[celli];
         if (magSqr(gc) > 0)
         {
-            // -grad(chi) dV is the area element of the smoothed surface:
-            // its direction is the shape's own outward normal, so that
-            // the pressure has no torque on a sphere, whatever the grid
-            const point x(body_->localPoint(C[celli], k));
-            const vector n(k.Q & shape.outwardNormal(x));
             const vector dA(-(n & gc)*V[celli]*n);
+            T -= p[celli]*(r ^ dA);
+        }
+
+        // Viscous stress on a shell in the free fluid just outside the
+        // smoothing band (the cells with chi > 0 move with the body and
+        // carry no shear): signed distances 2h to 6h, the area element the
+        // derivative of a fraction smoothed like chi over 2h about 4h
+        const scalar s = (shape.signedDistance(x) - 4*h)/(2*h);
+        if (mag(s) < 1)
+        {
+            const scalar w =
+                0.25/h*(1 + Foam::cos(constant::mathematical::pi*s));
+            const vector dA(w*V[celli]*n);
             const tensor& gU = gradU[celli];
             const tensor tau(rho[celli]*nu[celli]*(gU + gU.T()));
-            const vector traction((tau & dA) - p[celli]*dA);
-            T += (body_->arm(C[celli], k) ^ traction);
+            T += (r ^ (tau & dA));
         }
     }
     reduce(T, sumOp<vector>());

@@ -55,22 +55,30 @@ Description
         M_in = sum rho chi V,  P_in = sum rho chi U V
     \endverbatim
     (Kempe & Froehlich 2012, J. Comput. Phys. 231, 3663-3684, eq. 13).
-    The torque about the centre c is the stress of the outside fluid on
-    the smoothed surface, whose area element is -grad(chi) dV,
+    The torque about the centre c is that of the stress of the outside
+    fluid: the pressure on the smoothed surface, whose area element is
+    -grad(chi) dV, and the viscous stress on a shell in the free fluid just
+    outside the smoothing band (the cells with chi > 0 move with the body
+    and carry no shear; in a steady flow the shell passes on the torque of
+    the surface),
     \verbatim
-        T = sum_cells (x - c) x (tau - p I) & dA,
-        dA = -(n & grad(chi)) n V,  tau = rho nu (grad(U) + grad(U)^T)
+        T = - sum_cells p (x - c) x dA + sum_cells (x - c) x (tau & dA_s),
+        dA = -(n & grad(chi)) n V,  tau = rho nu (grad(U) + grad(U)^T),
+        dA_s = w(d) n V,  w = d/dd of a fraction smoothed over 2h at 4h
     \endverbatim
     with n the shape's own outward normal at the cell centre (so the
-    pressure has no torque on a sphere or a cylinder, whatever the grid)
-    and p, nu interFoam's pressure and mixture viscosity.  The momentum
-    balance of the inside fluid would give the torque as T_pen - S_in x g
-    + d/dt L_in + v x P_in (S_in, L_in its first moment and angular
-    momentum about c), but at a free surface the inside fluid is water
-    below and air above, its gravity torque and holding torque are each
-    ~1e3 times the stress torque and do not cancel on the grid: a floating
-    cylinder released symmetrically spun up to 3.8 rad/s with it, 0.006
-    rad/s with the surface stress (tests/test_rigid_body.py).
+    pressure has no torque on a sphere or a cylinder, whatever the grid),
+    d the signed distance, h the smoothing half width and p, nu
+    interFoam's pressure and mixture viscosity.  A cylinder turned in a
+    viscous liquid gets 1.03 times the Stokes torque 4 pi mu omega r^2
+    (tests/test_rigid_body.py).  The momentum balance of the inside fluid
+    would give the torque as T_pen - S_in x g + d/dt L_in + v x P_in
+    (S_in, L_in its first moment and angular momentum about c), but at a
+    free surface the inside fluid is water below and air above, its
+    gravity torque and holding torque are each ~1e3 times the stress
+    torque and do not cancel on the grid: a floating cylinder released
+    symmetrically spun up to 3.8 rad/s with it, 0.01 rad/s with the
+    surface stress.
 
     Gravity and buoyancy: interFoam carries gravity as -gh grad(rho) in the
     pressure equation, so neither F_pen nor the pressure alone is the
