@@ -3,10 +3,12 @@ sphere in a mesh one cell deep is a circular cylinder along z, radius 12.5
 mm = five cells), moved by the fvOption rigidBodyPenalisation of
 src/rigidBodies: neutral buoyancy stays put, a heavy body sinks, a light
 one rises and bobs at the surface without spinning and floats at the
-draught of Archimedes, prescribed motion is exact, the viscous torque
-of a turning cylinder is Stokes', a body
-falling in from the air keeps little liquid inside it, bad input names the
-entry, and a restart continues the body's state."""
+draught of Archimedes, a tilted floating box rights itself, prescribed
+motion is exact, the viscous torque of a turning cylinder is Stokes', a
+body falling in from the air keeps little liquid inside it, bad input
+names the entry, a restart continues the body's state, two processors
+move it as one; and in 3D a sphere ten cells across falls at the drag
+curve's terminal speed."""
 
 import re
 import shutil
@@ -219,6 +221,35 @@ def test_sphere_terminal_speed_3d(tmp_path):
           f"m/s x wall factor {wall:.3f}: {100 * error:+.1f}%")
     assert abs(change) < 0.03
     assert abs(error) < 0.2
+
+
+def test_tilted_floating_box_rights_itself(tmp_path):
+    """The pressure torque on a body that is not round: a flat box (30 x
+    15 mm, density 500, metacentric height 5 mm) put on the surface at 20
+    degrees turns back towards level and rolls about it.  Without the
+    righting moment it would stay at 20 degrees or more."""
+    a = np.radians(20)
+    case = make_case(
+        tmp_path, end=1.5, write=0.5, density=500,
+        shape={"type": "box", "length": [0.03, 0.015, 0.0025]},
+        centre=[0.05, 0.12, 0.00125],
+        orientation=[np.cos(a), -np.sin(a), 0, np.sin(a), np.cos(a), 0,
+                     0, 0, 1],
+    )
+    FoamFile(case / "constant" / "transportProperties")["water"]["nu"] = \
+        1e-4
+    run(["hybridInterFoam"], case)
+    b = body_log(case)
+    angle = np.degrees(2 * np.arctan2(b["qz"], b["qw"]))
+    late = b["time"] > 0.3
+    print(f"tilted box: |angle| after 0.3 s mean "
+          f"{np.abs(angle[late]).mean():.1f} max "
+          f"{np.abs(angle[late]).max():.1f} deg (from 20), y in "
+          f"[{b['y'].min():.4f}, {b['y'].max():.4f}]")
+    assert angle[b["time"] < 0.3].min() < 0
+    assert np.abs(angle[late]).mean() < 8
+    assert np.abs(angle[late]).max() < 15
+    assert 0.11 < b["y"].min() and b["y"].max() < 0.13
 
 
 def test_prescribed_motion_is_exact(tmp_path):
