@@ -161,8 +161,6 @@ void Foam::fineLattice::cellsInBox
 ) const
 {
     const labelListList& cellCells = mesh_.cellCells();
-    const labelListList& cellPoints = mesh_.cellPoints();
-    const pointField& pts = mesh_.points();
 
     DynamicList<label> front(1, seed);
     DynamicList<label> touched(1, seed);
@@ -171,9 +169,7 @@ void Foam::fineLattice::cellsInBox
     while (front.size())
     {
         const label celli = front.remove();
-        const boundBox cellBb(pts, cellPoints[celli], false);
-
-        if (!bb.overlaps(cellBb))
+        if (!bb.overlaps(cellBb_[celli]))
         {
             continue;
         }
@@ -738,7 +734,8 @@ Foam::fineLattice::fineLattice
     partPoly_(),
     partOwned_(),
     localBounds_(),
-    orderTol_(1e-10*mesh.bounds().mag())
+    orderTol_(1e-10*mesh.bounds().mag()),
+    cellBb_()
 {
     if (r_ < 1)
     {
@@ -773,6 +770,11 @@ Foam::fineLattice::fineLattice
     }
 
     localBounds_ = boundBox(mesh_.points(), false);
+    cellBb_.setSize(mesh_.nCells());
+    forAll(cellBb_, celli)
+    {
+        cellBb_[celli] = boundBox(mesh_.points(), cellPoints[celli], false);
+    }
 
     // The particles with their kernel and tent spacings (computed where
     // they are); in a parallel run every processor gets all of them, as

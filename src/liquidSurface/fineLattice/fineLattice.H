@@ -228,6 +228,9 @@ private:
         //- Coordinates closer than this are equal in before()
         scalar orderTol_;
 
+        //- Bounding box of every cell (the kernel walks test them)
+        List<boundBox> cellBb_;
+
 
     // Private Member Functions
 
