@@ -144,7 +144,10 @@ Usage
         }
     }
     \endverbatim
-    and constant/rigidBodyProperties as described in rigidBody.H.
+    and constant/rigidBodyProperties as described in rigidBody.H.  With
+    DebugSwitches { rigidBodyPenalisation 1; } in system/controlDict every
+    correction prints the terms of the force, the inside fluid's torque
+    balance and the surface torque.
 
 SourceFiles
     rigidBodyPenalisation.C
