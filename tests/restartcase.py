@@ -37,9 +37,10 @@ def time_dirs(case):
 
 
 def run(case, solver="hybridInterFoam", kill=None, env=None, log=None):
-    """Run solver in case (its controlDict says where to start); kill it
-    at the kill point if one is given.  The exit code and the log text."""
-    args = [solver]
+    """Run solver (a name, or a command line as a list) in case (its
+    controlDict says where to start); kill it at the kill point if one is
+    given.  The exit code and the log text."""
+    args = [solver] if isinstance(solver, str) else list(solver)
     if kill is not None and kill[0] == "open":
         target = Path(case).resolve() / kill[1]
         args = ["strace", "-f", "-qq", "-o", os.devnull, "-P", str(target),

@@ -132,3 +132,38 @@ def test_stock_interFoam_picks_up_a_half_written_directory(base):
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     assert proc.returncode != 0
     assert "FOAM FATAL" in proc.stdout and "/0.008/" in proc.stdout
+
+
+@pytest.mark.skipif(shutil.which("mpirun") is None, reason="no mpirun")
+def test_parallel_half_written_time_is_refused(base):
+    """np 2: one processor killed while writing 0.008/U; every processor
+    refuses the time at the restart, and once its directories are removed
+    the run restarts from 0.004 and ends."""
+    case = base.parent / "parallel"
+    shutil.copytree(base, case)
+    FoamCase(case).control_dict["endTime"] = 0.016
+    subprocess.run(["decomposePar"], cwd=case, check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+    solver = ["mpirun", "-np", "2", "--oversubscribe", "hybridInterFoam",
+              "-parallel"]
+    code, _ = rc.run(case, solver, ("open", "processor1/0.008/U"))
+    assert code != 0
+    assert (case / "processor1" / "0.008" / rc.MARKER).is_file()
+
+    FoamCase(case).control_dict["startFrom"] = "latestTime"
+    code, log = rc.run(case, solver)
+    assert code != 0
+    # processor0 may or may not have finished its own 0.008 when the
+    # other's death ended the run: either message, one per processor
+    own = log.count(rc.REFUSED)
+    other = log.count("another processor did not completely write")
+    assert own >= 1 and own + other == 2, log[-2000:]
+    assert log.count("latest complete time (0.004)") == 2
+
+    for proc in ("processor0", "processor1"):
+        shutil.rmtree(case / proc / "0.008")
+    code, log = rc.run(case, solver)
+    assert code == 0, log[-2000:]
+    for proc in ("processor0", "processor1"):
+        assert rc.time_dirs(case / proc)[-1] == "0.016"
+        assert not list((case / proc).glob(f"*/{rc.MARKER}"))

@@ -26,16 +26,15 @@ Foam::timeWriteGuard::timeWriteGuard(const Time& runTime)
 
 void Foam::timeWriteGuard::checkStart(const Time& runTime)
 {
-    const bool incomplete =
-        returnReduce(isFile(runTime.timePath()/markerName), orOp<bool>());
+    const bool here = isFile(runTime.timePath()/markerName);
 
-    if (!incomplete)
+    if (!returnReduce(here, orOp<bool>()))
     {
         return;
     }
 
-    // The latest earlier time directory without the marker
-    word previous;
+    // The latest earlier time without the marker, on every processor
+    scalar previous = -GREAT;
     for (const instant& t : runTime.times())
     {
         if
@@ -45,19 +44,36 @@ void Foam::timeWriteGuard::checkStart(const Time& runTime)
          && !isFile(runTime.path()/t.name()/markerName)
         )
         {
-            previous = t.name();
+            previous = t.value();
         }
     }
+    reduce(previous, minOp<scalar>());
 
     FatalErrorInFunction
-        << "Time directory " << runTime.timePath()
-        << " was not completely written: it still holds " << markerName
-        << ", left by a run stopped while writing this time." << nl
-        << "    Remove the directory and restart from the latest complete"
-        << " time";
-    if (!previous.empty())
+        << "Time directory " << runTime.timePath();
+    if (here)
     {
-        FatalError<< " (" << previous << ")";
+        FatalError
+            << " was not completely written: it still holds " << markerName
+            << ", left by a run stopped while writing this time.";
+    }
+    else
+    {
+        FatalError
+            << " is of a time that another processor did not completely"
+            << " write (its directory still holds " << markerName << ").";
+    }
+    FatalError
+        << nl << "    Remove the directory";
+    if (Pstream::parRun())
+    {
+        FatalError<< " (of every processor)";
+    }
+    FatalError
+        << " and restart from the latest complete time";
+    if (previous > -GREAT)
+    {
+        FatalError<< " (" << runTime.timeName(previous) << ")";
     }
     FatalError<< "." << exit(FatalError);
 }
