@@ -1,0 +1,266 @@
+#!/usr/bin/env python3
+"""Splash study in 3D, short: the report's base grid against the grid
+twice as fine.  A ball of water (radius 0.02 m) thrown down at 3 m/s into
+a tank 0.2 x 0.3 x 0.2 m (y up) with water 0.125 m deep, the scene of
+bench/splashStudy/run.py with a sphere for the circle and walls for the
+empty planes; grids n x 3n/2 x n, n = 32 (the report's 32 x 32 x 48) run
+by stock interFoam and hybridInterFoam, and n = 64 by stock interFoam,
+the reference, for a short interval.  The measures of run.py in 3D on the
+reference's lattice (every base cell covers 2 x 2 x 2 of it): the liquid
+volume above the settled level, the highest liquid point, the reach (the
+largest horizontal distance from the ball's axis of liquid higher than r/2
+above the level) and the volume of the symmetric difference of the liquid
+regions (particles as cubes of their own volume), errors as time means
+scaled by the ball's volume or radius.
+
+    . etc/bashrc && build/venv/bin/python bench/splashStudy/study3d.py \\
+        [--end-time 0.03] [--write-interval 0.005] [--hybrid PATH] \\
+        [--results bench/splashStudy/results3d]
+"""
+
+import argparse
+import csv
+import datetime
+import importlib.util
+import math
+import os
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+import numpy as np
+from foamlib import FoamCase, FoamFile
+
+HERE = Path(__file__).resolve().parent
+_spec = importlib.util.spec_from_file_location("splash2d", HERE / "run.py")
+s2 = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(s2)
+
+WIDTH, HEIGHT = s2.WIDTH, s2.HEIGHT        # x and z 0.2 m, y 0.3 m
+POOL, RADIUS, SPEED = s2.POOL, s2.RADIUS, s2.SPEED
+CENTRE = (0.1, s2.CENTRE[1], 0.1)
+VOLUME = 4.0 / 3.0 * math.pi * RADIUS**3
+LEVEL = POOL + VOLUME / WIDTH**2
+REF = 64
+
+
+def fractions(n, sub=8):
+    """Liquid volume fractions of pool + ball, x fastest then y then z,
+    and the cells touching the ball."""
+    ny, d = 3 * n // 2, WIDTH / n
+    s = (np.arange(sub) + 0.5) / sub
+    x = ((np.arange(n)[:, None] + s[None, :]).ravel() * d)
+    y = ((np.arange(ny)[:, None] + s[None, :]).ravel() * d)
+    f = np.zeros((n, ny, n))
+    b = np.zeros((n, ny, n), dtype=bool)
+    for k in range(n):
+        z = (k + s) * d
+        Z, Y, X = np.meshgrid(z, y, x, indexing="ij")
+        ball = (X - CENTRE[0])**2 + (Y - CENTRE[1])**2 \
+            + (Z - CENTRE[2])**2 < RADIUS**2
+        wet = ball | (Y < POOL)
+        f[k] = wet.reshape(sub, ny, sub, n, sub).mean(axis=(0, 2, 4))
+        b[k] = ball.reshape(sub, ny, sub, n, sub).any(axis=(0, 2, 4))
+    return f.ravel(), b.ravel()
+
+
+BLOCK = """FoamFile
+{{
+    version     2.0;
+    format      ascii;
+    class       dictionary;
+    object      blockMeshDict;
+}}
+scale 1;
+vertices
+(
+    (0 0 0) ({w} 0 0) ({w} {h} 0) (0 {h} 0)
+    (0 0 {w}) ({w} 0 {w}) ({w} {h} {w}) (0 {h} {w})
+);
+blocks ( hex (0 1 2 3 4 5 6 7) ({n} {ny} {n}) simpleGrading (1 1 1) );
+boundary
+(
+    leftWall {{ type wall; faces ((0 4 7 3)); }}
+    rightWall {{ type wall; faces ((1 2 6 5)); }}
+    lowerWall {{ type wall; faces ((0 1 5 4)); }}
+    atmosphere {{ type patch; faces ((3 7 6 2)); }}
+    frontWall {{ type wall; faces ((0 3 2 1)); }}
+    backWall {{ type wall; faces ((4 5 6 7)); }}
+);
+"""
+
+
+def make_case(root, n, solver, end_time, write_interval):
+    case = Path(root) / f"splash3d_{solver}_{n}"
+    shutil.copytree(s2.BASE_CASE, case)
+    shutil.copytree(case / "0.orig", case / "0")
+    (case / "system" / "blockMeshDict").write_text(BLOCK.format(
+        w=WIDTH, h=HEIGHT, n=n, ny=3 * n // 2))
+    (case / "system" / "setFieldsDict").unlink()
+    for field in ("U", "alpha.water", "p_rgh"):
+        ff = FoamFile(case / "0" / field)
+        bf = ff["boundaryField"]
+        del bf["frontAndBack"]
+        ff["boundaryField"] = bf
+    d = WIDTH / n
+    props = FoamFile(case / "constant" / "sphCloudProperties")
+    coeffs = props["subModels"]["underResolvedCellCoeffs"]
+    del coeffs["particleSpacing"]
+    coeffs["particleVolume"] = (s2.SPACING * d)**3
+    props["subModels"]["underResolvedCellCoeffs"] = coeffs
+    props["subModels"]["sphDynamics"]["h"] = \
+        s2.H_OVER_SPACING * s2.SPACING * d
+    props["subModels"]["sphDynamics"]["Uref"] = 2 * SPEED
+    if solver == "interFoam":
+        (case / "constant" / "sphCloudProperties").unlink()
+    control = FoamCase(case).control_dict
+    control["application"] = solver
+    control["endTime"] = end_time
+    control["writeInterval"] = write_interval
+    control["writeFormat"] = "binary"
+    subprocess.run(["blockMesh"], cwd=case, check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+    f, ball = fractions(n)
+    s2.set_field(case / "0" / "alpha.water", f)
+    u = np.zeros((len(f), 3))
+    u[ball, 1] = -SPEED
+    s2.set_field(case / "0" / "U", u)
+    return case
+
+
+def lattice(alpha, n, pts=None, vol=None):
+    """Liquid fraction on the REF x 3REF/2 x REF lattice, [z, y, x]."""
+    k = REF // n
+    F = alpha.reshape(n, 3 * n // 2, n)
+    F = np.repeat(np.repeat(np.repeat(F, k, 0), k, 1), k, 2)
+    if pts is not None and len(pts):
+        d = WIDTH / REF
+        shape = F.shape
+        for p, v in zip(pts, vol):
+            half = 0.5 * v**(1.0 / 3.0)
+            lo = [max(int((p[a] - half) / d), 0) for a in range(3)]
+            hi = [min(int((p[a] + half) / d), shape[2 - a] - 1)
+                  for a in range(3)]
+            for kz in range(lo[2], hi[2] + 1):
+                oz = min(p[2] + half, (kz + 1) * d) - max(p[2] - half, kz * d)
+                for jy in range(lo[1], hi[1] + 1):
+                    oy = min(p[1] + half, (jy + 1) * d) \
+                        - max(p[1] - half, jy * d)
+                    for ix in range(lo[0], hi[0] + 1):
+                        ox = min(p[0] + half, (ix + 1) * d) \
+                            - max(p[0] - half, ix * d)
+                        if ox > 0 and oy > 0 and oz > 0:
+                            F[kz, jy, ix] += ox * oy * oz / d**3
+    return np.clip(F, 0, 1)
+
+
+def measures(F):
+    d = WIDTH / REF
+    nz, ny, nx = F.shape
+    yc = (np.arange(ny) + 0.5) * d
+    xc = (np.arange(nx) + 0.5) * d
+    above = float(F[:, yc > LEVEL, :].sum() * d**3)
+    liquid = F >= 0.5
+    rows = np.flatnonzero(liquid.any(axis=(0, 2)))
+    top = float(yc[rows[-1]] + 0.5 * d) if len(rows) else 0.0
+    high = liquid & (yc[None, :, None] > LEVEL + 0.5 * RADIUS)
+    zz, _, xx = np.nonzero(high)
+    reach = float(np.hypot(xc[xx] - CENTRE[0], xc[zz] - CENTRE[2]).max()) \
+        if len(xx) else 0.0
+    return above, top, reach, liquid
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--end-time", type=float, default=0.03)
+    parser.add_argument("--write-interval", type=float, default=0.005)
+    parser.add_argument("--hybrid", type=Path,
+                        default=s2.SOLVERS["hybridInterFoam"])
+    parser.add_argument("--results", type=Path, default=HERE / "results3d")
+    opts = parser.parse_args()
+    results = opts.results.resolve()
+    (results / "logs").mkdir(parents=True, exist_ok=True)
+    s2.SOLVERS["hybridInterFoam"] = opts.hybrid
+    nproc, model, commit = s2.machine()
+    runs = [(32, "interFoam"), (32, "hybridInterFoam"), (REF, "interFoam")]
+    rows, data = [], {}
+    with tempfile.TemporaryDirectory(prefix="splash3dBuild") as builds_dir:
+        builds = {s: s2.snapshot(s, Path(builds_dir) / s)
+                  for s in ("interFoam", "hybridInterFoam")}
+        for n, solver in runs:
+            with tempfile.TemporaryDirectory(prefix="splash3d") as tmp:
+                case = make_case(tmp, n, solver, opts.end_time,
+                                 opts.write_interval)
+                exe, lib_path, digest = builds[solver]
+                load = os.getloadavg()[0]
+                wall, cpu = s2.run_measured([exe], case, "log", lib_path)
+                log = (case / "log").read_text()
+                shutil.copy(case / "log", results / "logs" /
+                            f"log.{solver}_{n}")
+                steps = log.count("\nTime = ")
+                counts = [int(line.split()[4]) for line in log.splitlines()
+                          if line.startswith("Cloud sphCloud: particles =")]
+                series = {}
+                for step in FoamCase(case):
+                    alpha = np.asarray(step["alpha.water"].internal_field,
+                                       dtype=float)
+                    if alpha.ndim == 0:
+                        alpha = np.full(3 * n**3 // 2, float(alpha))
+                    pts = vol = None
+                    if (case / step.name / "lagrangian").is_dir():
+                        pts, vol = s2.read_particles(case, step.name)
+                    series[round(step.time, 9)] = measures(
+                        lattice(alpha, n, pts, vol))
+                data[(solver, n)] = series
+                rows.append({
+                    "solver": solver, "grid": f"{n} x {3 * n // 2} x {n}",
+                    "cells": 3 * n**3 // 2, "steps": steps,
+                    "wall_s": f"{wall:.1f}", "cpu_s": f"{cpu:.1f}",
+                    "particles_max": max(counts) if counts else 0,
+                    "date": datetime.datetime.utcnow().strftime(
+                        "%Y-%m-%d %H:%M UTC"),
+                    "commit": commit, "load_avg": f"{load:.1f}",
+                    "build_sha256": digest})
+                print(rows[-1], flush=True)
+
+    ref = data[("interFoam", REF)]
+    times = sorted(ref)
+    d3 = (WIDTH / REF)**3
+    with open(results / "series.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["solver", "n", "t", "above_m3", "top_m", "reach_m"])
+        for (solver, n), series in data.items():
+            for t in times:
+                w.writerow([solver, n, t] + [f"{v:.6g}"
+                                             for v in series[t][:3]])
+    for r, (key, series) in zip(rows, data.items()):
+        r["above/V"] = np.mean([abs(series[t][0] - ref[t][0])
+                                for t in times]) / VOLUME
+        r["top/r"] = np.mean([abs(series[t][1] - ref[t][1])
+                              for t in times]) / RADIUS
+        r["reach/r"] = np.mean([abs(series[t][2] - ref[t][2])
+                                for t in times]) / RADIUS
+        r["symdiff/V"] = np.mean([(series[t][3] ^ ref[t][3]).sum() * d3
+                                  for t in times]) / VOLUME
+    with open(results / "runs.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: (f"{v:.4f}" if isinstance(v, float) else v)
+                        for k, v in r.items()})
+    lines = ["| solver | grid | cells | steps | CPU s | particles max "
+             "| above / V | top / r | reach / r | sym. diff. / V |",
+             "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        lines.append(
+            f"| {r['solver']} | {r['grid']} | {r['cells']} | {r['steps']} "
+            f"| {r['cpu_s']} | {r['particles_max']} | {r['above/V']:.3f} "
+            f"| {r['top/r']:.3f} | {r['reach/r']:.3f} "
+            f"| {r['symdiff/V']:.3f} |")
+    (results / "table.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
