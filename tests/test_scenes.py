@@ -6,7 +6,8 @@ splash that collide with the body.
 Each scene runs once, ``./Allrun -test`` (the CI-sized run the tutorial's
 README describes), in a copy with the alpha solver converged tightly; the
 checks read its log, ledger, fields, body state and VTK particles at every
-write time.  The full-length runs are measured in bench/scenes, not here."""
+write time; the cube also runs decomposed (``./Allrun parallel -test``).
+The full-length runs are measured in bench/scenes, not here."""
 
 import base64
 import json
@@ -210,3 +211,34 @@ def test_closed_surfaces(scene):
         assert np.all(counts == 2), d.name
     frames = sorted((Path(case) / "frames").glob("frame_*.png"))
     assert len(frames) == len(times)
+
+
+def test_cube_parallel_short_run(tmp_path):
+    """./Allrun parallel -test: the cube scene decomposed in two slabs
+    about the plane the cube flies in, run on 2 processors and
+    reconstructed; the global ledger closes as in serial, particles are
+    seeded and absorbed, none is inside the cube or outside the tank."""
+    case = copy_tutorial("cubeSplash", tmp_path)
+    sol = FoamCase(case).fv_solution
+    sol["solvers"]['"alpha.water.*"']["tolerance"] = 1e-14
+    sol["solvers"]['"alpha.water.*"']["maxIter"] = 5000
+    run(["./Allrun", "parallel", "-test"], case, log="log.Allrun.parallel",
+        timeout=900)
+    assert (case / "processor1").is_dir()
+    ledger = read_ledger(case)
+    assert np.abs(ledger["drift"]).max() < 1e-10
+    log = solver_log(case)
+    assert sum(int(n) for n in re.findall(r"seeded = (\d+)", log)) >= 20
+    assert sum(int(n) for n in re.findall(r"absorbed = (\d+)", log)) >= 1
+    times = {float(t.name): t for t in write_times(case)}
+    n_total = 0
+    for time, points in particles_by_time(case).items():
+        t = times[min(times, key=lambda s: abs(s - time))]
+        if len(points) == 0:
+            continue
+        n_total += len(points)
+        centre, q = body_state(t)
+        assert signed_distance(case, points, centre, q).min() > -1e-5
+        assert np.all(points >= -1e-5)
+        assert np.all(points <= np.array(SCENES["cubeSplash"][0]) + 1e-5)
+    assert n_total > 0
