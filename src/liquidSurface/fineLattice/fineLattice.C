@@ -707,7 +707,8 @@ Foam::fineLattice::fineLattice
     const UList<point>& particlePositions,
     const labelUList& particleCell,
     const scalarField& particleVolumes,
-    const scalar kernelScale
+    const scalar kernelScale,
+    const scalar pureTolerance
 )
 :
     mesh_(mesh),
@@ -743,7 +744,15 @@ Foam::fineLattice::fineLattice
             << "refinement " << r_ << " is below 1" << exit(FatalError);
     }
 
-    // Interface cells: mixed, or a point neighbour differs
+    // Interface cells: neither pure liquid nor pure gas, where pure is
+    // within pureTolerance of 1 (or 0) for the cell's value and all its
+    // point values (solver output holds bulk cells a few 1e-7 off 1)
+    if (pureTolerance <= 0 || pureTolerance >= 0.5)
+    {
+        FatalErrorInFunction
+            << "pure tolerance " << pureTolerance << " is not in (0, 0.5)"
+            << exit(FatalError);
+    }
     const tmp<pointScalarField> tpAlpha =
         volPointInterpolation::New(mesh_).interpolate(alpha);
     const scalarField& pAlpha = tpAlpha().primitiveField();
@@ -751,19 +760,15 @@ Foam::fineLattice::fineLattice
 
     forAll(alpha, celli)
     {
-        const scalar a = alpha[celli];
-        bool mixed = a > pureTol && a < 1 - pureTol;
-
+        scalar lo = alpha[celli];
+        scalar hi = lo;
         for (const label pointi : cellPoints[celli])
         {
-            if (mixed)
-            {
-                break;
-            }
-            mixed = mag(pAlpha[pointi] - a) > pureTol;
+            lo = min(lo, pAlpha[pointi]);
+            hi = max(hi, pAlpha[pointi]);
         }
 
-        if (mixed)
+        if (lo < 1 - pureTolerance && hi > pureTolerance)
         {
             active_.set(celli);
         }
@@ -1281,6 +1286,10 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
 
     scalarField shift(nPoints, Zero);
     bitSet done(nPoints);
+    labelList order;
+    DynamicList<scalar> sorted;
+    DynamicList<scalar> sumW;
+    DynamicList<scalar> sumWV;
 
     bitSet coupled(nPoints);
     if (Pstream::parRun())
@@ -1358,13 +1367,44 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
                 continue;
             }
 
+            // The samples sorted, with prefix sums of w and w v: the
+            // volume above a level in O(log N) (the same sum as above())
+            sortedOrder(values, order);
+            const label nS = values.size();
+            sorted.setSize(nS);
+            sumW.setSize(nS + 1);
+            sumWV.setSize(nS + 1);
+            sumW[0] = 0;
+            sumWV[0] = 0;
+            forAll(order, si)
+            {
+                const label o = order[si];
+                sorted[si] = values[o];
+                sumW[si + 1] = sumW[si] + weights[o];
+                sumWV[si + 1] = sumWV[si] + weights[o]*values[o];
+            }
             const scalar eps = max(fMax - fMin, SMALL)/(2*ns);
+            auto aboveSorted = [&](const scalar t)
+            {
+                const label ia = std::lower_bound
+                (
+                    sorted.begin(), sorted.end(), t - 0.5*eps
+                ) - sorted.begin();
+                const label ib = std::lower_bound
+                (
+                    sorted.begin(), sorted.end(), t + 0.5*eps
+                ) - sorted.begin();
+                return
+                    sumW[nS] - sumW[ib]
+                  + (sumW[ib] - sumW[ia])*(0.5 - t/eps)
+                  + (sumWV[ib] - sumWV[ia])/eps;
+            };
             scalar t0 = fMin - eps;
             scalar t1 = fMax + eps;
             for (label iter = 0; iter < 40; ++iter)
             {
                 const scalar t = 0.5*(t0 + t1);
-                if (above(values, weights, t, eps) > target)
+                if (aboveSorted(t) > target)
                 {
                     t0 = t;
                 }

@@ -25,10 +25,12 @@ Description
     on any hex mesh (graded, multi-block, any cell orientation).  Memory and
     work scale with the number of active cells, not with a bounding box.
 
-    A cell is active when its volume fraction is mixed, when any of its
-    corner values (volPointInterpolation of alpha) differs from its own
-    value (a point neighbour differs), or when it overlaps the support of a
-    particle kernel or is a point neighbour of such a cell.  Every other
+    A cell is active when its volume fraction and its corner values
+    (volPointInterpolation of alpha) are not all within pureTolerance
+    (default 1e-4) of 1, nor all within it of 0 (the cell is mixed or a
+    point neighbour differs; a bulk cell a few 1e-7 off 1, as solver output
+    holds, counts as pure), or when it overlaps the support of a particle
+    kernel or is a point neighbour of such a cell.  Every other
     cell has a constant fine field equal to its coarse value, so no surface
     can pass through it and nothing is done there.  Active cells that are
     not hexahedra are not refined but fall back to the coarse field: a
@@ -302,7 +304,8 @@ public:
             const UList<point>& particlePositions,
             const labelUList& particleCells,
             const scalarField& particleVolumes,
-            const scalar kernelScale
+            const scalar kernelScale,
+            const scalar pureTolerance = 1e-4
         );
 
 

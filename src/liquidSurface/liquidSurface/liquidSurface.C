@@ -98,7 +98,8 @@ void Foam::liquidSurface::update
             particlePositions,
             cells,
             particleVolumes,
-            kernelScale_
+            kernelScale_,
+            min(1e-4, 0.1*min(isoValue_, 1 - isoValue_))
         )
     );
     lattice_->interpolate(alpha);
