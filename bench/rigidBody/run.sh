@@ -3,7 +3,7 @@
 # bench/rigidBody: terminal speed of a heavy sphere for rigidBodyPenalisation
 # (issue 5).
 #
-#   ./run.sh [penalty|fraction|all] [cellsAcross]
+#   ./run.sh [penalty|fraction|all] [cellsAcross] [maxDeltaT]
 #
 # A sphere (d = 10 mm, density 2000) falls from rest in a liquid of density
 # 1000 and nu 1e-4 (Re ~ 20); a quarter of a square tank 160 x 160 x 160 mm
@@ -13,7 +13,8 @@
 # Its terminal speed (mean of the last 20% of 0.45 s) is compared with the
 # standard drag curve (Schiller-Naumann, Clift) times the wall factor of
 # Di Felice (analyseTerminal.py).  Target: within 20%.  penalty and fraction
-# are the two values of the fvOption's entry coefficient.  The figures are
+# are the two values of the fvOption's entry coefficient.  maxDeltaT
+# (default 0.002 s) caps the Courant-limited step (maxCo 0.5).  The figures are
 # printed and appended to results.txt; one case at a time, niced.
 # The floating draught and the spin are CI tests (tests/test_rigid_body.py).
 #------------------------------------------------------------------------------
@@ -25,16 +26,17 @@ root="$(cd ../.. && pwd -P)"
 
 which="${1:-all}"
 nd="${2:-10}"
+dtMax="${3:-0.002}"
 python="$root/build/venv/bin/python"
 
 terminal()  # coefficient
 {
-    local case="$here/run/terminal-$1-$nd"
+    local case="$here/run/terminal-$1-$nd-$dtMax"
     rm -rf "$case"
     cp -r "$root/tests/cases/rigidBody2D" "$case"
     cp -r "$case/0.orig" "$case/0"
     "$python" "$here/setupTerminal.py" "$case" 0.01 "$nd" 2000 1e-4 0.08 \
-        0.16 0.13 0.45 "$1" > "$case/log.setup" || return 1
+        0.16 0.13 0.45 "$1" "$dtMax" > "$case/log.setup" || return 1
     (
         cd "$case" || exit 1
         blockMesh > log.blockMesh && setFields > log.setFields \
@@ -46,6 +48,7 @@ terminal()  # coefficient
     }
     {
         echo "$(date -u +%F) coefficient $1, $nd cells across," \
+            "maxDeltaT $dtMax," \
             "$(cat "$case/log.setup")"
         "$python" "$here/analyseTerminal.py" "$case" 0.01 2000 1e-4 0.08
     } | tee -a "$here/results.txt"

@@ -5,10 +5,10 @@ outwards, a viscous liquid, and the sphere held on its axis (line and
 orientation constraints of sixDoFRigidBodyMotion).
 
 usage: setupTerminal.py case diameter cellsAcross density nu halfWidth
-                        height startHeight endTime [coefficient]
+                        height startHeight endTime [coefficient [maxDeltaT]]
 
 coefficient: the rigidBodyPenalisation entry (penalty, the default, or
-fraction).
+fraction); maxDeltaT: the largest time step (default 0.002 s).
 """
 import sys
 from pathlib import Path
@@ -18,6 +18,7 @@ from foamlib import FoamCase, FoamFile
 case = Path(sys.argv[1])
 d, nd, rhob, nu, W, H, z0, end = map(float, sys.argv[2:10])
 coefficient = sys.argv[10] if len(sys.argv) > 10 else "penalty"
+maxDeltaT = float(sys.argv[11]) if len(sys.argv) > 11 else 0.002
 dx = d / nd
 
 # Lateral: uniform cells up to 0.8 d from the axis, then a geometric
@@ -105,7 +106,7 @@ fvOptions["body"]["rigidBodyPenalisationCoeffs"]["coefficient"] = coefficient
 control = FoamCase(case).control_dict
 control["endTime"] = end
 control["writeInterval"] = end / 2
-control["maxDeltaT"] = 0.002
+control["maxDeltaT"] = maxDeltaT
 print(f"mesh {nFine + nCoarse} x {nFine + nCoarse} x {nz} "
       f"({(nFine + nCoarse)**2 * nz} cells): {nFine} cells of {dx} m "
       f"then {nCoarse} graded x{q:.3f} to {W} m")
