@@ -29,10 +29,13 @@ Description
     stays out of it.  coefficient fraction: kappa = min(chi/(1 - chi),
     penalty), a cell keeps the share chi, the effective no-slip surface is
     the chi = 1/2 contour, the body's own.  Measured (bench/rigidBody,
-    sphere ten cells across at Re 20): terminal speed 9.4% below the drag
-    curve with fraction, 15.4% with penalty; but a body falling into the
-    pool takes in liquid through the softer band (alpha in its core 0.095
-    against 0.021 with penalty, tests/test_rigid_body.py).
+    sphere ten cells across at Re 20, moving 0.37 cells per step):
+    terminal speed 9.4% below the drag curve with fraction, 15.4% with
+    penalty (7.5% with half the step); but a body falling into the pool
+    takes in liquid through the softer band (alpha in its core 0.095
+    against 0.021 with penalty, tests/test_rigid_body.py).  The error
+    grows with the share of a cell the body moves per step: keep it below
+    ~0.2 (maxCo, maxDeltaT).
 
     The source enters interFoam's UEqn through fvOptions(rho, U) as
     fvm::Sp: the coefficient goes to the diagonal, so to UEqn.A() and rAU,
