@@ -1233,6 +1233,34 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
     DynamicList<scalar> values;
     DynamicList<scalar> weights;
 
+    // The samples of a refined cell, made once (a cell serves its eight
+    // corner points)
+    List<scalarField> cellSamples(cells_.size());
+    auto samplesOf = [&](const label cj) -> const scalarField&
+    {
+        scalarField& s = cellSamples[cj];
+        if (s.empty())
+        {
+            s.setSize(ns3);
+            label si = 0;
+            for (label k = 0; k < ns; ++k)
+            {
+                for (label j = 0; j < ns; ++j)
+                {
+                    for (label i = 0; i < ns; ++i)
+                    {
+                        s[si++] = sample
+                        (
+                            cj, f,
+                            (i + 0.5)/ns, (j + 0.5)/ns, (k + 0.5)/ns
+                        );
+                    }
+                }
+            }
+        }
+        return s;
+    };
+
     // The samples of this processor's cells around a point
     auto sampleAround = [&]
     (
@@ -1249,23 +1277,12 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
             const label cj = refinedIndex[celli];
             target += targetLiquid[cj];
             const scalar w = V[celli]/ns3;
-            for (label k = 0; k < ns; ++k)
+            for (const scalar v : samplesOf(cj))
             {
-                for (label j = 0; j < ns; ++j)
-                {
-                    for (label i = 0; i < ns; ++i)
-                    {
-                        const scalar v = sample
-                        (
-                            cj, f,
-                            (i + 0.5)/ns, (j + 0.5)/ns, (k + 0.5)/ns
-                        );
-                        vals.append(v);
-                        wts.append(w);
-                        fMin = min(fMin, v);
-                        fMax = max(fMax, v);
-                    }
-                }
+                vals.append(v);
+                wts.append(w);
+                fMin = min(fMin, v);
+                fMax = max(fMax, v);
             }
         }
     };
