@@ -10,6 +10,10 @@
 #include "processorCyclicPolyPatch.H"
 #include "syncTools.H"
 
+#include <functional>
+#include <queue>
+#include <vector>
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::alphaBounding::processorNeighbours
@@ -190,10 +194,16 @@ bool Foam::alphaBounding::spillToNeighbours
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::alphaBounding::alphaBounding(const fvMesh& mesh, const label nPasses)
+Foam::alphaBounding::alphaBounding
+(
+    const fvMesh& mesh,
+    const label nPasses,
+    const scalar tolerance
+)
 :
     mesh_(mesh),
-    nPasses_(nPasses)
+    nPasses_(nPasses),
+    tolerance_(tolerance)
 {}
 
 
@@ -203,6 +213,37 @@ Foam::label Foam::alphaBounding::correct(volScalarField& alpha) const
 {
     scalarField& a = alpha.primitiveFieldRef();
 
+    const scalar lower = -tolerance_;
+    const scalar upper = 1 + tolerance_;
+
+    auto outOfBounds = [&a, lower, upper](const label celli)
+    {
+        return a[celli] < lower || a[celli] > upper;
+    };
+
+    // A pass visits, in increasing order as a scan of all cells would, the
+    // cells that can be out of bounds at their turn: at first those out of
+    // bounds; then those the previous pass touched (repaired cells, their
+    // neighbours, cells that received volume through a processor face,
+    // cells left out of bounds), and, within the pass, the neighbours
+    // further on in the order that a repair has just changed.  Every other
+    // cell is within bounds at its turn, so the result is that of scanning
+    // all cells, at a cost that follows the repairs rather than the mesh.
+    DynamicList<label> visit;
+    forAll(a, celli)
+    {
+        if (outOfBounds(celli))
+        {
+            visit.append(celli);
+        }
+    }
+
+    // Nothing to repair anywhere: alpha and its boundary values unchanged
+    if (!returnReduce(visit.size() > 0, orOp<bool>()))
+    {
+        return 0;
+    }
+
     // Neighbours across processor faces (none in serial)
     labelListList procFaces;
     scalarField nbrV;
@@ -210,6 +251,21 @@ Foam::label Foam::alphaBounding::correct(volScalarField& alpha) const
 
     const label nInternal = mesh_.nInternalFaces();
     const labelUList& owner = mesh_.faceOwner();
+    const labelListList& cellCells = mesh_.cellCells();
+
+    // Cells to visit in the next pass, and those queued in this one
+    boolList marked(a.size(), false);
+    DynamicList<label> next;
+    auto mark = [&marked, &next](const label celli)
+    {
+        if (!marked[celli])
+        {
+            marked[celli] = true;
+            next.append(celli);
+        }
+    };
+    boolList queued(a.size(), false);
+    std::priority_queue<label, std::vector<label>, std::greater<label>> queue;
 
     label nRepairs = 0;
 
@@ -219,39 +275,78 @@ Foam::label Foam::alphaBounding::correct(volScalarField& alpha) const
         // pass (updated here by what this side moves), and the volume this
         // side moves through each face
         scalarField nbrAlpha;
-        syncTools::swapBoundaryCellList(mesh_, a, nbrAlpha);
-        scalarField sent(nbrAlpha.size(), Zero);
+        scalarField sent;
+        if (Pstream::parRun())
+        {
+            syncTools::swapBoundaryCellList(mesh_, a, nbrAlpha);
+            sent.setSize(nbrAlpha.size(), Zero);
+        }
+
+        for (const label celli : visit)
+        {
+            queued[celli] = true;
+            queue.push(celli);
+        }
+        next.clear();
 
         label nPass = 0;
 
-        forAll(a, celli)
+        while (!queue.empty())
         {
-            if (a[celli] < 0)
+            const label celli = queue.top();
+            queue.pop();
+            queued[celli] = false;
+
+            bool repaired = false;
+            if (a[celli] < lower)
             {
-                nPass += fillFromNeighbours
+                repaired = fillFromNeighbours
                 (
                     a, celli, procFaces[celli], nbrAlpha, nbrV, sent
                 );
             }
-            else if (a[celli] > 1)
+            else if (a[celli] > upper)
             {
-                nPass += spillToNeighbours
+                repaired = spillToNeighbours
                 (
                     a, celli, procFaces[celli], nbrAlpha, nbrV, sent
                 );
+            }
+
+            if (repaired)
+            {
+                ++nPass;
+                mark(celli);
+                for (const label j : cellCells[celli])
+                {
+                    mark(j);
+                    if (j > celli && !queued[j])
+                    {
+                        queued[j] = true;
+                        queue.push(j);
+                    }
+                }
+            }
+            else if (outOfBounds(celli))
+            {
+                mark(celli);
             }
         }
 
         // What the other side moved through each processor face arrives
         // here (sent > 0: given to the other side)
-        syncTools::swapBoundaryFaceList(mesh_, sent);
-        forAll(procFaces, celli)
+        if (Pstream::parRun())
         {
-            for (const label bf : procFaces[celli])
+            syncTools::swapBoundaryFaceList(mesh_, sent);
+            forAll(procFaces, celli)
             {
-                if (sent[bf] != 0)
+                for (const label bf : procFaces[celli])
                 {
-                    a[owner[nInternal + bf]] += sent[bf]/mesh_.V()[celli];
+                    if (sent[bf] != 0)
+                    {
+                        a[owner[nInternal + bf]] += sent[bf]/mesh_.V()[celli];
+                        mark(celli);
+                    }
                 }
             }
         }
@@ -262,6 +357,13 @@ Foam::label Foam::alphaBounding::correct(volScalarField& alpha) const
         {
             break;
         }
+
+        for (const label celli : next)
+        {
+            marked[celli] = false;
+        }
+        Foam::sort(next);
+        visit = next;
     }
 
     alpha.correctBoundaryConditions();

@@ -17,6 +17,12 @@ Description
     The total liquid volume is unchanged to round-off, so the volume ledger
     stays closed.
 
+    Departures up to a tolerance (1e-12 by default) are round-off and left
+    alone: MULES leaves thousands of cells at -1e-63 or 1 + 1e-16 in a
+    step, and repairing them would cost a pass over their neighbours for
+    nothing.  When no cell on any processor is beyond the tolerance, a
+    call costs one scan of alpha and one reduction.
+
     MULES keeps alpha in [0, 1] only approximately; in splashes, where
     seeding empties part of a surface cell at once, and at Courant numbers
     near 1, it leaves overshoots of 1e-6 to 1e-3.  The repair acts only on
@@ -66,6 +72,9 @@ class alphaBounding
         //- Passes over the cells outside the bounds
         const label nPasses_;
 
+        //- Departures from [0, 1] up to this are left alone (round-off)
+        const scalar tolerance_;
+
 
     // Private Member Functions
 
@@ -108,8 +117,14 @@ public:
 
     // Constructors
 
-        //- Construct for a mesh with a number of passes
-        alphaBounding(const fvMesh& mesh, const label nPasses = 10);
+        //- Construct for a mesh with a number of passes and the departure
+        //  from [0, 1] below which a cell is left as it is
+        alphaBounding
+        (
+            const fvMesh& mesh,
+            const label nPasses = 10,
+            const scalar tolerance = 1e-12
+        );
 
 
     // Member Functions

@@ -47,9 +47,18 @@ Foam::sphCoupling::sphCoupling
 
     const dictionary& subModels = cloud_.subModels();
 
-    if (cloud_.solution().getOrDefault<bool>("boundAlpha", true))
+    const dictionary& solution = cloud_.solution();
+    if (solution.getOrDefault<bool>("boundAlpha", true))
     {
-        bounding_.reset(new alphaBounding(mesh_));
+        const scalar tol =
+            solution.getOrDefault<scalar>("boundAlphaTolerance", 1e-12);
+        if (tol < 0 || tol > 1e-3)
+        {
+            FatalIOErrorInFunction(solution)
+                << "Entry 'boundAlphaTolerance' must lie in [0, 1e-3],"
+                << " found " << tol << exit(FatalIOError);
+        }
+        bounding_.reset(new alphaBounding(mesh_, 10, tol));
     }
 
     seeding_ = seedingModel::New(subModels, mesh_);

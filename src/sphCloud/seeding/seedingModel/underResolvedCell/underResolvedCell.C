@@ -33,6 +33,41 @@ namespace seedingModels
 }
 
 
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+const Foam::vectorField&
+Foam::seedingModels::underResolvedCell::cellSpans() const
+{
+    if (!cellSpans_.valid())
+    {
+        // From the faces' points (cheaper than building cellPoints)
+        const pointField& pts = mesh_.points();
+        const faceList& faces = mesh_.faces();
+        const labelUList& own = mesh_.faceOwner();
+        const labelUList& nei = mesh_.faceNeighbour();
+
+        pointField lo(mesh_.nCells(), point::max);
+        pointField hi(mesh_.nCells(), point::min);
+        forAll(faces, facei)
+        {
+            for (const label pointi : faces[facei])
+            {
+                const point& p = pts[pointi];
+                lo[own[facei]] = min(lo[own[facei]], p);
+                hi[own[facei]] = max(hi[own[facei]], p);
+                if (facei < nei.size())
+                {
+                    lo[nei[facei]] = min(lo[nei[facei]], p);
+                    hi[nei[facei]] = max(hi[nei[facei]], p);
+                }
+            }
+        }
+        cellSpans_.reset(new vectorField(hi - lo));
+    }
+    return *cellSpans_;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::seedingModels::underResolvedCell::underResolvedCell
@@ -49,7 +84,8 @@ Foam::seedingModels::underResolvedCell::underResolvedCell
     alphaMax_(0.99),
     outwardOnly_(false),
     seedFraction_(1),
-    maxParticlesPerCell_(1000)
+    maxParticlesPerCell_(1000),
+    cellSpans_()
 {
     // The coefficients must exist: look them up in subModels so that the
     // error names the file and the missing dictionary
@@ -146,12 +182,11 @@ Foam::seedingModels::underResolvedCell::underResolvedCell
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-bool Foam::seedingModels::underResolvedCell::selected
+bool Foam::seedingModels::underResolvedCell::underResolved
 (
     const label celli,
     const scalar alpha,
     const vector& U,
-    const vector& nOut,
     const scalar dt
 ) const
 {
@@ -160,13 +195,7 @@ bool Foam::seedingModels::underResolvedCell::selected
         return false;
     }
 
-    if (outwardOnly_ && (U & nOut) <= 0)
-    {
-        return false;
-    }
-
-    const boundBox bb(mesh_.points(), mesh_.cellPoints()[celli], false);
-    const vector dx = bb.span();
+    const vector& dx = cellSpans()[celli];
 
     for (direction i = 0; i < vector::nComponents; ++i)
     {
@@ -177,6 +206,24 @@ bool Foam::seedingModels::underResolvedCell::selected
     }
 
     return false;
+}
+
+
+bool Foam::seedingModels::underResolvedCell::selected
+(
+    const label celli,
+    const scalar alpha,
+    const vector& U,
+    const vector& nOut,
+    const scalar dt
+) const
+{
+    if (outwardOnly_ && (U & nOut) <= 0)
+    {
+        return false;
+    }
+
+    return underResolved(celli, alpha, U, dt);
 }
 
 
@@ -208,13 +255,33 @@ Foam::label Foam::seedingModels::underResolvedCell::seed
     const scalar dt = mesh_.time().deltaTValue();
     const label timeIndex = mesh_.time().timeIndex();
 
+    // A cheap scan first: the cells that meet eq. 1 by their alpha and
+    // velocity alone.  The alpha gradient and the point interpolation of U
+    // (a pass over the grid each, and the point weights once) are made
+    // only when a cell on some processor is a candidate: a scene that
+    // does not splash pays for this scan only.  The decision is global
+    // because both exchange processor-boundary values.
+    DynamicList<label> candidates;
+    forAll(alpha, celli)
+    {
+        if (underResolved(celli, alpha[celli], U[celli], dt))
+        {
+            candidates.append(celli);
+        }
+    }
+
+    if (!returnReduce(candidates.size() > 0, orOp<bool>()))
+    {
+        return 0;
+    }
+
     const volVectorField gradAlpha(fvc::grad(alpha));
     const interpolationCellPoint<vector> UInterp(U);
     const scalar quantum = plicReconstruction::positionQuantum(mesh_);
 
     label nNew = 0;
 
-    forAll(alpha, celli)
+    for (const label celli : candidates)
     {
         const vector nOut =
             plicReconstruction::youngsNormal(gradAlpha[celli]);

@@ -133,6 +133,15 @@ class underResolvedCell
         //- Cap on the particles per cell and step
         label maxParticlesPerCell_;
 
+        //- Span of each cell's bounding box (made on first use)
+        mutable autoPtr<vectorField> cellSpans_;
+
+
+    // Private Member Functions
+
+        //- Span of each cell's bounding box: dx_i of eq. 1
+        const vectorField& cellSpans() const;
+
 
 public:
 
@@ -155,6 +164,17 @@ public:
         {
             return gamma_;
         }
+
+        //- Whether a surface cell (alpha within the bounds) moves more
+        //  than gamma times its size in some direction in a step (eq. 1),
+        //  the part of the criterion that needs no interface normal
+        bool underResolved
+        (
+            const label celli,
+            const scalar alpha,
+            const vector& U,
+            const scalar dt
+        ) const;
 
         //- Whether a cell meets eq. 1 (and the surface/outward tests)
         bool selected
