@@ -78,6 +78,10 @@ CASES = {
         set_entry("subModels", "absorptionModel", value="sponge"),
         ["sponge", "alphaThreshold"],
     ),
+    "negative alpha bounding tolerance": (
+        set_entry("solution", "boundAlphaTolerance", value=-1e-9),
+        ["boundAlphaTolerance"],
+    ),
     "missing rho0": (
         remove_entry("constantProperties", "rho0"), ["rho0"]
     ),
