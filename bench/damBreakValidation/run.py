@@ -34,18 +34,18 @@ error_vs_cost.png.
 import argparse
 import csv
 import datetime
-import hashlib
 import math
-import os
-import platform
 import shutil
 import subprocess
+import sys
 import tempfile
-import time
 from pathlib import Path
 
 import numpy as np
 from foamlib import FoamCase, FoamFieldFile, FoamFile
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+import benchlib  # noqa: E402
 
 PROJECT = Path(__file__).resolve().parents[2]
 TUTORIAL = PROJECT / "tutorials" / "damBreak"
@@ -92,16 +92,7 @@ def gravity(case):
 
 def run_measured(args, cwd, log_name, lib_path):
     """Wall-clock seconds and CPU seconds (user + system) of one command."""
-    env = dict(os.environ, LD_LIBRARY_PATH=lib_path)
-    with open(Path(cwd) / log_name, "w") as log:
-        start = time.perf_counter()
-        proc = subprocess.Popen([str(a) for a in args], cwd=cwd, stdout=log,
-                                stderr=subprocess.STDOUT, env=env)
-        _, status, usage = os.wait4(proc.pid, 0)
-        seconds = time.perf_counter() - start
-    if os.waitstatus_to_exitcode(status) != 0:
-        raise SystemExit(f"{args[0]} failed in {cwd} (see {log_name})")
-    return seconds, usage.ru_utime + usage.ru_stime
+    return benchlib.run_measured(args, cwd, log_name, lib_path)
 
 
 def make_case(root, cells_per_a, end_time, write_interval):
@@ -190,50 +181,12 @@ def mean_rel_error(x_sim, y_sim, x_exp, y_exp, shift, x_max):
 
 
 def machine():
-    model = platform.processor()
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                model = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    try:
-        commit = subprocess.run(
-            ["git", "rev-parse", "--short", "HEAD"], cwd=PROJECT,
-            capture_output=True, text=True, check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        commit = "unknown"
-    return os.cpu_count(), model, commit
+    return benchlib.machine()
 
 
 def snapshot(solver, folder):
-    """Copy of the solver executable and of the project libraries it links
-    (in $FOAM_USER_LIBBIN) into folder, so that every run of this script
-    uses one build while other developers rebuild build/bin and build/lib;
-    the executable to run, the LD_LIBRARY_PATH to run it with, and the first
-    12 hex digits of the sha256 over the copied files."""
-    exe = SOLVERS[solver]
-    if not str(exe).startswith(str(PROJECT)):
-        digest = hashlib.sha256(exe.read_bytes()).hexdigest()[:12]
-        return exe, os.environ.get("LD_LIBRARY_PATH", ""), digest
-    user_lib = Path(os.environ.get("FOAM_USER_LIBBIN",
-                                   PROJECT / "build" / "lib"))
-    (folder / "bin").mkdir(parents=True)
-    (folder / "lib").mkdir()
-    copied = [Path(shutil.copy2(exe, folder / "bin"))]
-    ldd = subprocess.run(["ldd", str(exe)], capture_output=True, text=True,
-                         check=True).stdout
-    for line in ldd.splitlines():
-        parts = line.split("=>")
-        if len(parts) == 2 and parts[1].strip().startswith(str(user_lib)):
-            lib = Path(parts[1].split()[0])
-            copied.append(Path(shutil.copy2(lib, folder / "lib")))
-    sha = hashlib.sha256()
-    for f in copied:
-        sha.update(f.read_bytes())
-    path = f"{folder / 'lib'}:{os.environ.get('LD_LIBRARY_PATH', '')}"
-    return copied[0], path, sha.hexdigest()[:12]
+    """A frozen copy of the solver's build (benchlib.snapshot)."""
+    return benchlib.snapshot(SOLVERS[solver], folder)
 
 
 def series_path(results, solver, n):
@@ -254,23 +207,8 @@ def read_series(path):
 
 def merge_runs(results, new_rows):
     """runs.csv: earlier rows, replaced by new ones of the same key."""
-    path = results / "runs.csv"
-    rows = {}
-    if path.exists():
-        with open(path) as f:
-            for r in csv.DictReader(f):
-                rows[(r["solver"], int(r["cells_per_a"]))] = r
-    for r in new_rows:
-        rows[(r["solver"], int(r["cells_per_a"]))] = r
-    rank = {s: i for i, s in enumerate(SOLVERS)}
-    ordered = [rows[k] for k in sorted(
-        rows, key=lambda k: (k[1], rank.get(k[0], len(rank))))]
-    with open(path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=RUN_FIELDS)
-        w.writeheader()
-        for r in ordered:
-            w.writerow({k: r.get(k, "") for k in RUN_FIELDS})
-    return ordered
+    return benchlib.merge_runs(results / "runs.csv", new_rows, "cells_per_a",
+                               RUN_FIELDS, SOLVERS)
 
 
 def summarise(results, runs, exp):

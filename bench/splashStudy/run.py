@@ -32,20 +32,21 @@ reference, and of the fourth, each scaled by the ball's (area or radius).
 import argparse
 import csv
 import datetime
-import hashlib
 import math
 import os
-import platform
 import re
 import shutil
 import subprocess
+import sys
 import tempfile
-import time
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
 from foamlib import FoamCase, FoamFieldFile, FoamFile
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+import benchlib  # noqa: E402
 
 PROJECT = Path(__file__).resolve().parents[2]
 BASE_CASE = PROJECT / "tests" / "cases" / "dropSplash2D"
@@ -78,18 +79,7 @@ RUN_FIELDS = [
 def run_measured(args, cwd, log_name, lib_path):
     """Wall-clock seconds and CPU seconds (user + system) of one command,
     run with nice 10."""
-    env = dict(os.environ, LD_LIBRARY_PATH=lib_path)
-    with open(Path(cwd) / log_name, "w") as log:
-        start = time.perf_counter()
-        proc = subprocess.Popen(
-            [str(a) for a in args], cwd=cwd, stdout=log,
-            stderr=subprocess.STDOUT, env=env,
-            preexec_fn=lambda: os.nice(10))
-        _, status, usage = os.wait4(proc.pid, 0)
-        seconds = time.perf_counter() - start
-    if os.waitstatus_to_exitcode(status) != 0:
-        raise SystemExit(f"{args[0]} failed in {cwd} (see {log_name})")
-    return seconds, usage.ru_utime + usage.ru_stime
+    return benchlib.run_measured(args, cwd, log_name, lib_path, niceness=10)
 
 
 def fractions(nx, ny, sub=32):
@@ -237,50 +227,12 @@ def post_process(case, solver, nx):
 
 
 def machine():
-    model = platform.processor()
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                model = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    try:
-        commit = subprocess.run(
-            ["git", "rev-parse", "--short", "HEAD"], cwd=PROJECT,
-            capture_output=True, text=True, check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        commit = "unknown"
-    return os.cpu_count(), model, commit
+    return benchlib.machine()
 
 
 def snapshot(solver, folder):
-    """Copy of the solver and the project libraries it links, so that one
-    invocation uses one build while others rebuild build/; the executable,
-    its LD_LIBRARY_PATH and the first 12 hex digits of their sha256."""
-    exe = SOLVERS[solver]
-    if solver == "interFoam":
-        digest = hashlib.sha256(exe.read_bytes()).hexdigest()[:12]
-        return exe, os.environ.get("LD_LIBRARY_PATH", ""), digest
-    # The project libraries beside the executable's bin/ (build/lib)
-    user_lib = exe.resolve().parent.parent / "lib"
-    path = f"{user_lib}:{os.environ.get('LD_LIBRARY_PATH', '')}"
-    (folder / "bin").mkdir(parents=True)
-    (folder / "lib").mkdir()
-    copied = [Path(shutil.copy2(exe, folder / "bin"))]
-    ldd = subprocess.run(["ldd", str(exe)], capture_output=True, text=True,
-                         check=True, env=dict(os.environ,
-                                              LD_LIBRARY_PATH=path)).stdout
-    for line in ldd.splitlines():
-        parts = line.split("=>")
-        if len(parts) == 2 and parts[1].strip().startswith(str(user_lib)):
-            lib = Path(parts[1].split()[0])
-            copied.append(Path(shutil.copy2(lib, folder / "lib")))
-    sha = hashlib.sha256()
-    for f in copied:
-        sha.update(f.read_bytes())
-    path = f"{folder / 'lib'}:{os.environ.get('LD_LIBRARY_PATH', '')}"
-    return copied[0], path, sha.hexdigest()[:12]
+    """A frozen copy of the solver's build (benchlib.snapshot)."""
+    return benchlib.snapshot(SOLVERS[solver], folder)
 
 
 def series_path(results, solver, nx):
@@ -312,23 +264,8 @@ def load(results, solver, nx):
 
 
 def merge_runs(results, new_rows):
-    path = results / "runs.csv"
-    rows = {}
-    if path.exists():
-        with open(path) as f:
-            for r in csv.DictReader(f):
-                rows[(r["solver"], int(r["nx"]))] = r
-    for r in new_rows:
-        rows[(r["solver"], int(r["nx"]))] = r
-    rank = {s: i for i, s in enumerate(SOLVERS)}
-    ordered = [rows[k] for k in sorted(
-        rows, key=lambda k: (k[1], rank.get(k[0], len(rank))))]
-    with open(path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=RUN_FIELDS)
-        w.writeheader()
-        for r in ordered:
-            w.writerow({k: r.get(k, "") for k in RUN_FIELDS})
-    return ordered
+    return benchlib.merge_runs(results / "runs.csv", new_rows, "nx",
+                               RUN_FIELDS, SOLVERS)
 
 
 def summarise(results, runs, nref):
