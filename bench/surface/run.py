@@ -7,9 +7,11 @@
    write time, particles and fine cells per second, peak memory growth.
    One core (taskset -c 0).
 2. The share of a run's time: tutorials/pipeJet's short run (./Allrun
-   -test setup, 0.8 s) with the hybridSurface function object at default
-   settings at every write time; hybridInterFoam's "Where the time went"
-   gives the function objects' share.
+   -test setup, 0.8 s) and tutorials/sphereSplash's short run (its
+   ./Allrun: 1.5 s, 32 x 32 x 48 cells, a write every 0.1 s) with the
+   hybridSurface function object at default settings at every write
+   time; hybridInterFoam's "Where the time went" gives the function
+   objects' share.
 
 Writes bench/surface/results.md (a table) and prints it.
 """
@@ -127,6 +129,32 @@ def run_share(root):
     }
 
 
+def scene_share(root):
+    """sphereSplash's short run, its own Allrun, with the function
+    object."""
+    case = root / "sphereSplash"
+    shutil.copytree(PROJECT / "tutorials" / "sphereSplash", case)
+    if (case / "0").exists():
+        shutil.rmtree(case / "0")
+    with open(case / "system" / "controlDict", "a") as f:
+        f.write(FUNCTION)
+    subprocess.run(["./Allrun"], cwd=case, check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+    out = (case / "log.hybridInterFoam").read_text()
+    (root / "log.sphereSplash").write_text(out)
+    total = float(re.search(r"Where the time went \(wall clock, (\S+) s",
+                            out).group(1))
+    fo = re.search(r"function objects and surfaces: (\S+) s \((\S+)%\)",
+                   out)
+    cpu = re.findall(r"ExecutionTime = (\S+) s", out)[-1]
+    return {
+        "total": total, "fo": float(fo.group(1)),
+        "share": float(fo.group(2)),
+        "writes": out.count("hybridSurface hybridSurface write:"),
+        "cpu": float(cpu),
+    }
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--counts", type=int, nargs="+",
@@ -139,6 +167,7 @@ def main():
         root = Path(tmp)
         rows = bench_tank(root, args.counts, args.refinement)
         share = None if args.no_share else run_share(root)
+        scene = None if args.no_share else scene_share(root)
 
     lines = [
         f"Surface step for one write time, 32 x 32 x 48 tank (49152 cells),"
@@ -169,6 +198,15 @@ def main():
             f"object at default settings, {share['writes']} surfaces: "
             f"{share['fo']:.3g} s of {share['total']:.4g} s wall clock "
             f"({share['share']:.3g} %); process CPU {share['cpu']:.4g} s.",
+        ]
+    if scene:
+        lines += [
+            "",
+            f"sphereSplash short run (1.5 s, 49152 cells), function object "
+            f"at default settings, {scene['writes']} surfaces: "
+            f"{scene['fo']:.3g} s of {scene['total']:.4g} s wall clock "
+            f"({scene['share']:.3g} %); solver ExecutionTime "
+            f"{scene['cpu']:.4g} s.",
         ]
     text = "\n".join(lines) + "\n"
     (HERE / "results.md").write_text(text)
