@@ -27,7 +27,7 @@ Description
 
     A cell is active when its volume fraction and its corner values
     (volPointInterpolation of alpha) are not all within pureTolerance
-    (default 1e-4) of 1, nor all within it of 0 (the cell is mixed or a
+    (default 1e-6) of 1, nor all within it of 0 (the cell is mixed or a
     point neighbour differs; a bulk cell a few 1e-7 off 1, as solver output
     holds, counts as pure), or when it overlaps the support of a particle
     kernel or is a point neighbour of such a cell.  Every other
@@ -305,7 +305,7 @@ public:
             const labelUList& particleCells,
             const scalarField& particleVolumes,
             const scalar kernelScale,
-            const scalar pureTolerance = 1e-4
+            const scalar pureTolerance = 1e-6
         );
 
 

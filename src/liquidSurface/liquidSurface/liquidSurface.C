@@ -99,7 +99,7 @@ void Foam::liquidSurface::update
             cells,
             particleVolumes,
             kernelScale_,
-            min(1e-4, 0.1*min(isoValue_, 1 - isoValue_))
+            min(1e-6, 0.1*min(isoValue_, 1 - isoValue_))
         )
     );
     lattice_->interpolate(alpha);
