@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 from foamlib import FoamCase, FoamFile
 
-from conftest import run
+from conftest import read_ledger, run
 
 CASE = Path(__file__).resolve().parent / "cases" / "rigidBody2D"
 BENCH = Path(__file__).resolve().parents[1] / "bench" / "rigidBody"
@@ -327,6 +327,39 @@ def test_alpha_inside_falling_body_stays_small(tmp_path):
     print("alpha inside the body (chi > 0.5) at the write times:",
           ", ".join(f"{f:.3f}" for f in fractions))
     assert max(fractions) < 0.1
+
+
+def test_displacement_keeps_the_liquid_out_of_a_falling_body(tmp_path):
+    """The same drop with the liquid displacement on (displaceLiquid, the
+    default; the case turns it off): the liquid the body covers goes out to
+    the nearest cells with room after every alpha equation, so that the
+    body's core holds below 1% of its volume in liquid (without it: up to
+    6%), and the liquid volume stays the same."""
+    case = make_case(tmp_path, end=0.2, write=0.05, density=2000,
+                     centre=[0.05, 0.14, 0.00125])
+    options = FoamFile(case / "system" / "fvOptions")
+    options["body"]["rigidBodyPenalisationCoeffs"]["displaceLiquid"] = True
+    sol = FoamCase(case).fv_solution
+    sol["solvers"]['"alpha.water.*"']["tolerance"] = 1e-14
+    sol["solvers"]['"alpha.water.*"']["maxIter"] = 5000
+    out = run(["hybridInterFoam"], case).output
+    assert "liquid displaced" in out
+    b = body_log(case)
+    assert b["y"][-1] < 0.12 - RADIUS  # fully under water at the end
+    fractions = []
+    for t in FoamCase(case):
+        if t.time == 0:
+            continue
+        chi = np.asarray(t["chi"].internal_field)
+        alpha = np.asarray(t["alpha.water"].internal_field)
+        core = chi > 0.5
+        fractions.append(float((alpha[core] * chi[core]).sum()
+                               / chi[core].sum()))
+    print("alpha inside the body (chi > 0.5) at the write times:",
+          ", ".join(f"{f:.4f}" for f in fractions))
+    assert max(fractions) < 0.01
+    # The volume ledger stays closed
+    assert np.abs(read_ledger(case)["drift"]).max() < 1e-10
 
 
 @pytest.mark.parametrize(

@@ -153,6 +153,41 @@ def test_no_liquid_inside_the_body(scene):
     assert max(fractions) < 0.01
 
 
+def test_sphere_leaves_and_reenters_without_liquid_inside(tmp_path):
+    """The sphere scene at the -test resolution run on to 3.2 s: the sphere
+    bobs fully out of the water (its centre more than a radius above the
+    waterline at y = 4 m) and falls back in, the moment a body carried the
+    water in its top with it (4.7% of its volume at 2.9 s without the
+    liquid displacement, displaceLiquid no).  At every write time the
+    liquid inside stays below 1% of the body's volume, and the ledger
+    stays closed."""
+    case = copy_tutorial("sphereSplash", tmp_path)
+    allrun = case / "Allrun"
+    text = allrun.read_text()
+    assert "endTime=1.2; writeInterval=0.2;" in text
+    allrun.write_text(text.replace("endTime=1.2; writeInterval=0.2;",
+                                   "endTime=3.2; writeInterval=0.1;"))
+    sol = FoamCase(case).fv_solution
+    sol["solvers"]['"alpha.water.*"']["tolerance"] = 1e-14
+    sol["solvers"]['"alpha.water.*"']["maxIter"] = 5000
+    run(["./Allrun", "-test"], case, log="log.Allrun", timeout=900)
+    assert "liquid displaced" in solver_log(case)
+    dat = np.loadtxt(
+        next((case / "postProcessing" / "rigidBody").glob("*/*.dat"))
+    )
+    t, y = dat[:, 0], dat[:, 2]
+    out = t[(y > 4 + 0.75) & (t > 1.0)]     # thrown in from above at 7 m
+    assert out.size                         # out of the water, bobbing
+    assert (y[t > out.max()] < 4).any()     # and back in
+    times = write_times(case)
+    fractions = [liquid_inside(d) for d in times]
+    print("liquid inside the body / body volume:",
+          dict(zip((d.name for d in times), np.round(fractions, 4))))
+    assert len(times) == 32
+    assert max(fractions) < 0.01
+    assert np.abs(read_ledger(case)["drift"]).max() < 1e-10
+
+
 def test_body_splashes(scene):
     """The body falls into the water and slows down there, and the splash
     makes particles that fall back (seeded and absorbed)."""

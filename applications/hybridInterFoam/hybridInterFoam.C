@@ -171,6 +171,7 @@ int main(int argc, char *argv[])
 
             ledger.recordBoundaryFlux(rhoPhi, phi, rho1, rho2);
 
+            #include "bodyDisplaceAlpha.H"
             #include "sphBoundAlpha.H"
 
             mixture.correct();

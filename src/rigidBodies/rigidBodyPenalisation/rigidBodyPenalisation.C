@@ -294,9 +294,11 @@ Foam::fv::rigidBodyPenalisation::rigidBodyPenalisation
     rhoName_(coeffs_.getOrDefault<word>("rho", "rho")),
     pName_(coeffs_.getOrDefault<word>("p", "p")),
     nuName_(coeffs_.getOrDefault<word>("nu", "nu")),
+    alphaName_(coeffs_.getOrDefault<word>("alpha", "alpha.water")),
     penalty_(coeffs_.getOrDefault<scalar>("penalty", 1e4)),
     fractionHold_(false),
     body_(),
+    displacement_(),
     chi_
     (
         IOobject
@@ -322,7 +324,20 @@ Foam::fv::rigidBodyPenalisation::rigidBodyPenalisation
     trialTime_(mesh.time().value())
 {
     fieldNames_.setSize(1, UName_);
-    applied_.setSize(1, false);
+    if (coeffs_.getOrDefault<bool>("displaceLiquid", true))
+    {
+        const label nPasses =
+            coeffs_.getOrDefault<label>("displacementPasses", 200);
+        if (nPasses < 1)
+        {
+            FatalIOErrorInFunction(coeffs_)
+                << "Entry 'displacementPasses' is " << nPasses
+                << ": it must be at least 1" << nl << exit(FatalIOError);
+        }
+        displacement_.reset(new liquidDisplacement(mesh, nPasses));
+        fieldNames_.append(alphaName_);
+    }
+    applied_.setSize(fieldNames_.size(), false);
 
     if (!(penalty_ > 0))
     {
@@ -587,6 +602,38 @@ void Foam::fv::rigidBodyPenalisation::correct(volVectorField& U)
     if (mesh_.time().writeTime())
     {
         writeState();
+    }
+}
+
+
+void Foam::fv::rigidBodyPenalisation::correct(volScalarField& alpha)
+{
+    if (!displacement_.valid())
+    {
+        return;
+    }
+
+    checkStep();
+
+    const vectorField& C = mesh_.C().primitiveField();
+    const rigidBody::kinematics& k = body_->current();
+    const bodyShape& shape = body_->shape();
+
+    scalarField d(C.size());
+    forAll(C, celli)
+    {
+        d[celli] = shape.signedDistance(k.Q.T() & body_->arm(C[celli], k));
+    }
+
+    const liquidDisplacement::result res =
+        displacement_->displace(alpha, chi_.primitiveField(), d, gravity());
+
+    if (res.taken > 0)
+    {
+        Info<< "    rigidBodyPenalisation " << name_ << ": liquid displaced "
+            << res.taken/body_->volume() << " of the body's volume, "
+            << res.returned/body_->volume() << " found no room, "
+            << res.passes << " passes" << endl;
     }
 }
 

@@ -118,6 +118,14 @@ Description
     and cancels in a steady motion.  rhoRef: the largest density in the
     domain at the start (the liquid's).
 
+    The liquid stays out of the body.  The penalised velocity carries the
+    cells the body covers, and what is in them, with the body: a body
+    rising through the surface would keep the water in its top.  After the
+    alpha equation (fvOptions.correct(alpha1) in hybridInterFoam; interFoam
+    does not call it) liquidDisplacement moves the liquid volume chi alpha V
+    of every covered cell out to the nearest cells outside with room,
+    conservatively, and the solver updates alpha2 and rho.
+
     The particles of sphCloud do not collide with the body yet: they can use
     rigidBody::nearestSurface() (inside or not, nearest surface point,
     outward normal, body velocity), reached through body() or the registry
@@ -144,6 +152,9 @@ Usage
             smoothingWidth  1;          // chi smoothing [cell widths]
             virtualMassCoeff 1;
             // rhoRef       1000;       // default: max(rho) at the start
+            alpha           alpha.water; // liquid fraction
+            displaceLiquid  yes;        // move the liquid out of the body
+            displacementPasses 200;     // most passes of that walk
         }
     }
     \endverbatim
@@ -163,6 +174,7 @@ SourceFiles
 #include "fvOption.H"
 #include "writeFile.H"
 #include "rigidBody.H"
+#include "liquidDisplacement.H"
 #include "volFields.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -190,6 +202,9 @@ class rigidBodyPenalisation
         word pName_;
         word nuName_;
 
+        //- Name of the liquid fraction the body displaces
+        word alphaName_;
+
         //- Largest penalisation coefficient kappa (cells inside)
         scalar penalty_;
 
@@ -199,6 +214,10 @@ class rigidBodyPenalisation
 
         //- The body
         autoPtr<rigidBody> body_;
+
+        //- Moves the liquid out of the body after the alpha equation
+        //  (none with displaceLiquid no)
+        autoPtr<liquidDisplacement> displacement_;
 
         //- Solid fraction of the current step
         volScalarField chi_;
@@ -303,6 +322,10 @@ public:
 
         //- After each velocity correction: force, torque, end-of-step state
         virtual void correct(volVectorField& U);
+
+        //- After the alpha equation: the liquid the body covers goes out
+        //  to the nearest cells with room (liquidDisplacement)
+        virtual void correct(volScalarField& alpha);
 
         //- Read the coefficients
         virtual bool read(const dictionary& dict);

@@ -1,0 +1,11 @@
+// With an immersed body that displaces the liquid (rigidBodyPenalisation,
+// see liquidDisplacement), move the liquid it covers out of it after the
+// alpha equation and update what depends on alpha as
+// VoF/alphaEqnSubCycle.H does.  interFoam has no fvOptions on alpha: with
+// no such option nothing here runs.
+if (fvOptions.appliesToField(alpha1.name()))
+{
+    fvOptions.correct(alpha1);
+    alpha2 = 1.0 - alpha1;
+    rho == alpha1*rho1 + alpha2*rho2;
+}

@@ -1,0 +1,332 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     | built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM is.
+\*---------------------------------------------------------------------------*/
+
+#include "liquidDisplacement.H"
+#include "syncTools.H"
+#include "processorPolyPatch.H"
+#include "processorCyclicPolyPatch.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::liquidDisplacement::liquidDisplacement
+(
+    const fvMesh& mesh,
+    const label maxPasses
+)
+:
+    mesh_(mesh),
+    maxPasses_(maxPasses),
+    cellProcFaces_(mesh.nCells()),
+    procCells_(),
+    procFaces_(),
+    procArea_(mesh.nBoundaryFaces(), Zero)
+{
+    DynamicList<label> cells;
+    DynamicList<label> faces;
+    for (const polyPatch& pp : mesh_.boundaryMesh())
+    {
+        if
+        (
+            isA<processorPolyPatch>(pp)
+         && !isA<processorCyclicPolyPatch>(pp)
+        )
+        {
+            const scalarField& sf =
+                mesh_.magSf().boundaryField()[pp.index()];
+            forAll(pp, i)
+            {
+                const label celli = mesh_.faceOwner()[pp.start() + i];
+                const label bf = pp.start() + i - mesh_.nInternalFaces();
+                cells.append(celli);
+                faces.append(bf);
+                cellProcFaces_[celli].append(bf);
+                procArea_[bf] = sf[i];
+            }
+        }
+    }
+    procCells_.transfer(cells);
+    procFaces_.transfer(faces);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::liquidDisplacement::result Foam::liquidDisplacement::displace
+(
+    volScalarField& alpha,
+    const scalarField& chi,
+    const scalarField& d,
+    const vector& g
+) const
+{
+    scalarField& a = alpha.primitiveFieldRef();
+    const scalarField& V = mesh_.V().field();
+    const labelUList& own = mesh_.faceOwner();
+    const labelUList& nei = mesh_.faceNeighbour();
+    const cellList& cells = mesh_.cells();
+    const scalarField& magSf = mesh_.magSf().primitiveField();
+    const label nInternal = mesh_.nInternalFaces();
+
+    // The signed distance of the cells on the other side of processor faces
+    scalarField nbrD;
+    syncTools::swapBoundaryCellList(mesh_, d, nbrD);
+
+    // Take the liquid out of the body
+    scalarField E(a.size(), Zero);
+    DynamicList<label> sources;
+    DynamicList<scalar> given;
+    result res{0, 0, 0};
+    forAll(chi, celli)
+    {
+        if (chi[celli] > 0 && a[celli] > 0)
+        {
+            const scalar e = chi[celli]*a[celli]*V[celli];
+            a[celli] -= chi[celli]*a[celli];
+            E[celli] = e;
+            sources.append(celli);
+            given.append(e);
+            res.taken += e;
+        }
+    }
+    reduce(res.taken, sumOp<scalar>());
+    if (res.taken <= 0)
+    {
+        return res;
+    }
+
+    // Walk it outwards: E moves to neighbours farther from the body, and
+    // from a cell that has none (a wall in the way) on as R, upwards to
+    // neighbours outside the body, towards the free surface
+    const vectorField& C = mesh_.C().primitiveField();
+    scalarField nbrChi;
+    syncTools::swapBoundaryCellList(mesh_, chi, nbrChi);
+    pointField nbrC;
+    syncTools::swapBoundaryCellPositions(mesh_, C, nbrC);
+
+    scalarField R(a.size(), Zero);
+    scalarField inE(a.size(), Zero);
+    scalarField inR(a.size(), Zero);
+    boolList queued(a.size(), false);
+    labelList active(sources);
+    DynamicList<label> next;
+    scalarField sentE(mesh_.nBoundaryFaces(), Zero);
+    scalarField sentR(mesh_.nBoundaryFaces(), Zero);
+
+    // The neighbours a cell passes to: cell (or -1 and the processor
+    // face), face area
+    DynamicList<label> toCells;
+    DynamicList<label> toFaces;
+    DynamicList<scalar> toArea;
+
+    auto queue = [&](const label celli)
+    {
+        if (!queued[celli])
+        {
+            queued[celli] = true;
+            next.append(celli);
+        }
+    };
+
+    // Keep what fits in a cell outside the body; returns the rest
+    auto keep = [&](const label celli, scalar e, scalar& moved)
+    {
+        if (chi[celli] <= 0)
+        {
+            const scalar kept = min(e, max((1 - a[celli])*V[celli], 0));
+            a[celli] += kept/V[celli];
+            moved += kept;
+            e -= kept;
+        }
+        return e;
+    };
+
+    // Share e among toCells by face area (false: nowhere to go)
+    auto pass = [&]
+    (
+        const scalar e,
+        scalarField& in,
+        scalarField& sent
+    )
+    {
+        scalar area = 0;
+        for (const scalar A : toArea)
+        {
+            area += A;
+        }
+        if (area <= 0)
+        {
+            return false;
+        }
+        forAll(toCells, k)
+        {
+            const scalar share = e*toArea[k]/area;
+            if (toCells[k] >= 0)
+            {
+                in[toCells[k]] += share;
+                queue(toCells[k]);
+            }
+            else
+            {
+                sent[toFaces[k]] += share;
+            }
+        }
+        return true;
+    };
+
+    // Collect the neighbours of a cell that a test accepts
+    auto collect = [&](const label celli, const bool up)
+    {
+        toCells.clear();
+        toFaces.clear();
+        toArea.clear();
+        for (const label facei : cells[celli])
+        {
+            if (facei < nInternal)
+            {
+                const label j =
+                    (own[facei] == celli ? nei[facei] : own[facei]);
+                if
+                (
+                    up
+                  ? (chi[j] <= 0 && (g & (C[j] - C[celli])) < 0)
+                  : d[j] > d[celli]
+                )
+                {
+                    toCells.append(j);
+                    toFaces.append(-1);
+                    toArea.append(magSf[facei]);
+                }
+            }
+        }
+        for (const label bf : cellProcFaces_[celli])
+        {
+            if
+            (
+                up
+              ? (nbrChi[bf] <= 0 && (g & (nbrC[bf] - C[celli])) < 0)
+              : nbrD[bf] > d[celli]
+            )
+            {
+                toCells.append(-1);
+                toFaces.append(bf);
+                toArea.append(procArea_[bf]);
+            }
+        }
+    };
+
+    for (label passi = 0; passi < maxPasses_; ++passi)
+    {
+        ++res.passes;
+        scalar moved = 0;
+        next.clear();
+        sentE = Zero;
+        sentR = Zero;
+
+        for (const label celli : active)
+        {
+            scalar e = keep(celli, E[celli], moved);
+            scalar r = keep(celli, R[celli], moved);
+            E[celli] = 0;
+            R[celli] = 0;
+
+            if (e > 0)
+            {
+                collect(celli, false);
+                if (pass(e, inE, sentE))
+                {
+                    moved += e;
+                }
+                else
+                {
+                    // A dead end outwards: rise from here
+                    inR[celli] += e;
+                    queue(celli);
+                    moved += e;
+                }
+            }
+            if (r > 0)
+            {
+                collect(celli, true);
+                if (pass(r, inR, sentR))
+                {
+                    moved += r;
+                }
+                else
+                {
+                    // Nowhere to go: it stays, and goes back if the walk
+                    // stops here
+                    inR[celli] += r;
+                    queue(celli);
+                }
+            }
+        }
+
+        // What the other side sent through each processor face arrives
+        // here (a face carries volume one way only: d, or the height,
+        // increases along it)
+        if (Pstream::parRun())
+        {
+            syncTools::swapBoundaryFaceList(mesh_, sentE);
+            syncTools::swapBoundaryFaceList(mesh_, sentR);
+            forAll(procCells_, i)
+            {
+                const label celli = procCells_[i];
+                const label bf = procFaces_[i];
+                if (sentE[bf] > 0 || sentR[bf] > 0)
+                {
+                    inE[celli] += sentE[bf];
+                    inR[celli] += sentR[bf];
+                    queue(celli);
+                }
+            }
+        }
+
+        Foam::sort(next);
+        for (const label celli : next)
+        {
+            E[celli] = inE[celli];
+            R[celli] = inR[celli];
+            inE[celli] = 0;
+            inR[celli] = 0;
+            queued[celli] = false;
+        }
+        active = next;
+
+        if (!returnReduce(moved, sumOp<scalar>()))
+        {
+            break;
+        }
+    }
+
+    // What found no room goes back where it came from
+    scalar left = 0;
+    for (const label celli : active)
+    {
+        left += E[celli] + R[celli];
+    }
+    res.returned = returnReduce(left, sumOp<scalar>());
+    if (res.returned > 0)
+    {
+        const scalar f = res.returned/res.taken;
+        forAll(sources, i)
+        {
+            a[sources[i]] += f*given[i]/V[sources[i]];
+        }
+    }
+
+    alpha.correctBoundaryConditions();
+
+    return res;
+}
+
+
+// ************************************************************************* //
