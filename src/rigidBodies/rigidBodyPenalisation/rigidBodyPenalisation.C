@@ -619,14 +619,25 @@ void Foam::fv::rigidBodyPenalisation::correct(volScalarField& alpha)
     const rigidBody::kinematics& k = body_->current();
     const bodyShape& shape = body_->shape();
 
+    // The body at the end of the step if it kept its velocity: the liquid
+    // in the cells it sweeps over in the step goes out too
+    rigidBody::kinematics ahead(k);
+    ahead.centre += k.v*mesh_.time().deltaTValue();
+    const scalarField chiSwept(max(chi_.primitiveField(), body_->chi(ahead)));
+
+    // Signed distance to the swept body
     scalarField d(C.size());
     forAll(C, celli)
     {
-        d[celli] = shape.signedDistance(k.Q.T() & body_->arm(C[celli], k));
+        d[celli] = min
+        (
+            shape.signedDistance(k.Q.T() & body_->arm(C[celli], k)),
+            shape.signedDistance(k.Q.T() & body_->arm(C[celli], ahead))
+        );
     }
 
     const liquidDisplacement::result res =
-        displacement_->displace(alpha, chi_.primitiveField(), d, gravity());
+        displacement_->displace(alpha, chiSwept, d, gravity());
 
     if (res.taken > 0)
     {

@@ -123,8 +123,13 @@ Description
     rising through the surface would keep the water in its top.  After the
     alpha equation (fvOptions.correct(alpha1) in hybridInterFoam; interFoam
     does not call it) liquidDisplacement moves the liquid volume chi alpha V
-    of every covered cell out to the nearest cells outside with room,
-    conservatively, and the solver updates alpha2 and rho.
+    of every cell the body covers out to the nearest cells outside with
+    room, conservatively, and the solver updates alpha2 and rho.  chi there
+    is the larger of the step's and that of the body moved on by v deltaT,
+    so that the cells the body sweeps over in the step are cleared too (a
+    2D body falling into the pool at ~0.37 cells per step: up to 0.99% of
+    its core in liquid at the write times, the end-of-step state, with the
+    step's chi only; 0.07% so).
 
     The particles of sphCloud do not collide with the body yet: they can use
     rigidBody::nearestSurface() (inside or not, nearest surface point,
