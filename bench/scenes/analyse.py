@@ -5,13 +5,17 @@ steps, the frames (write times), CPU time per frame, the solver's own
 "Where the time went" shares (wall clock), the share of the body's fvOption
 (OpenFOAM's profiling: its source assembly and its correct()), the CPU time
 of the hybridSurface utility for all frames, and the particle count over
-time (results/particles_<scene>.csv).  Prints a markdown table.
+time (results/particles_<scene>.csv), and the most liquid inside the body
+at a write time.  Prints a markdown table.
 """
 
 import argparse
 import json
 import re
 from pathlib import Path
+
+import numpy as np
+from foamlib import FoamFieldFile
 
 HERE = Path(__file__).resolve().parent
 REPORT_S_PER_FRAME = 30.0       # the report, cube scene, 1 GHz processor
@@ -52,6 +56,23 @@ def body_seconds(case):
     return total
 
 
+def liquid_inside(case):
+    """Largest liquid in the body over the write times: the liquid in the
+    cells of chi > 0.5, weighted by chi, against the body's volume (sum of
+    chi; the grid is uniform), as tests/test_scenes.py measures it."""
+    worst = (0.0, None)
+    for d in case.iterdir():
+        if not (d / "chi").is_file() or float(d.name) <= 0:
+            continue
+        alpha = np.asarray(FoamFieldFile(d / "alpha.water").internal_field)
+        chi = np.asarray(FoamFieldFile(d / "chi").internal_field)
+        core = chi > 0.5
+        f = float((alpha[core] * chi[core]).sum() / chi.sum())
+        if f > worst[0]:
+            worst = (f, float(d.name))
+    return worst
+
+
 def analyse(case):
     log = (case / "log.hybridInterFoam").read_text()
     cpu = float(re.findall(r"^ExecutionTime = (\S+) s", log, re.M)[-1])
@@ -71,6 +92,7 @@ def analyse(case):
         .split()[:3]
     )
     end = float(steps[-1])
+    inside, inside_time = liquid_inside(case)
     with open(HERE / "results" / f"particles_{case.name}.csv", "w") as f:
         f.write("time,particles\n")
         for t, n in zip(steps, counts):
@@ -92,6 +114,8 @@ def analyse(case):
         "particlesEnd": counts[-1] if counts else 0,
         "seeded": seeded,
         "absorbed": absorbed,
+        "liquidInsideMax": inside,
+        "liquidInsideMaxTime": inside_time,
     }
 
 
@@ -123,6 +147,10 @@ def main():
               f"{r['seeded']} / {r['absorbed']} |")
     print(f"\nThe report: {REPORT_S_PER_FRAME:.0f} s per frame on a 1 GHz "
           "processor (cube scene).")
+    for r in rows:
+        print(f"{r['scene']}: liquid inside the body at most "
+              f"{100 * r['liquidInsideMax']:.2f}% of its volume "
+              f"(t = {r['liquidInsideMaxTime']} s)")
 
 
 if __name__ == "__main__":

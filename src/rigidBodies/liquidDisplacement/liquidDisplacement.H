@@ -39,11 +39,12 @@ Description
     volume sum alpha V is unchanged up to round-off.
 
     Measured on tutorials/sphereSplash, the sphere bobbing out of the
-    water and falling back: the liquid in the body's core (cells of
-    chi > 0.5, weighted by chi) stays below 0.16% of its volume at the
-    -test resolution run to 3.2 s (4.7% with displaceLiquid no), below
-    0.22% in the full run (32 x 32 x 48 cells, 5 s), with nothing that
-    found no room and at most 81 passes a step.
+    water and falling back (rigidBodyPenalisation, chi swept over the
+    step): the liquid in the body's core (cells of chi > 0.5, weighted by
+    chi) stays below 0.18% of its volume at the write times of the -test
+    resolution run to 3.2 s (4.7% with displaceLiquid no), below 0.06% in
+    the full run (32 x 32 x 48 cells, 5 s), with nothing that found no
+    room and at most 81 passes a step.
 
 Usage
     Made by rigidBodyPenalisation (displaceLiquid yes, the default):
