@@ -252,7 +252,8 @@ def test_cube_parallel_short_run(tmp_path):
     """./Allrun parallel -test: the cube scene decomposed in two slabs
     about the plane the cube flies in, run on 2 processors and
     reconstructed; the global ledger closes as in serial, particles are
-    seeded and absorbed, none is inside the cube or outside the tank."""
+    seeded and absorbed, none is inside the cube or outside the tank, and
+    the liquid inside the cube stays below 1% of its volume."""
     case = copy_tutorial("cubeSplash", tmp_path)
     sol = FoamCase(case).fv_solution
     sol["solvers"]['"alpha.water.*"']["tolerance"] = 1e-14
@@ -277,3 +278,9 @@ def test_cube_parallel_short_run(tmp_path):
         assert np.all(points >= -1e-5)
         assert np.all(points <= np.array(SCENES["cubeSplash"][0]) + 1e-5)
     assert n_total > 0
+    # The liquid displacement across the processor faces keeps the liquid
+    # out of the cube as in serial
+    fractions = [liquid_inside(d) for d in write_times(case)]
+    print("parallel: liquid inside the body / body volume:",
+          np.round(fractions, 4))
+    assert max(fractions) < 0.01
