@@ -344,6 +344,7 @@ def test_displacement_keeps_the_liquid_out_of_a_falling_body(tmp_path):
     sol["solvers"]['"alpha.water.*"']["maxIter"] = 5000
     out = run(["hybridInterFoam"], case).output
     assert "liquid displaced" in out
+    assert "starts holding liquid" not in out  # it starts in the air
     b = body_log(case)
     assert b["y"][-1] < 0.12 - RADIUS  # fully under water at the end
     fractions = []
@@ -360,6 +361,24 @@ def test_displacement_keeps_the_liquid_out_of_a_falling_body(tmp_path):
     assert max(fractions) < 0.01
     # The volume ledger stays closed
     assert np.abs(read_ledger(case)["drift"]).max() < 1e-10
+
+
+def test_warns_when_a_body_starts_full_of_liquid(tmp_path):
+    """A body set under water in a field with alpha 1 inside it holds its
+    own volume of liquid: with the displacement on, the first step pushes
+    it all out (the level rises, the liquid is stirred), and the log says
+    so, naming the body, the field and the entry that turns it off."""
+    case = make_case(tmp_path, end=0.002, write=0.002, density=1000)
+    options = FoamFile(case / "system" / "fvOptions")
+    options["body"]["rigidBodyPenalisationCoeffs"]["displaceLiquid"] = True
+    out = run(["hybridInterFoam"], case).output
+    warning = re.search(r"Body body starts holding liquid of (\S+)% of its",
+                        out)
+    assert warning, out[-2000:]
+    assert float(warning.group(1)) > 90
+    assert "alpha.water 0 inside the body" in out
+    assert "displaceLiquid no" in out
+    assert out.count("starts holding liquid") == 1
 
 
 @pytest.mark.parametrize(

@@ -299,6 +299,7 @@ Foam::fv::rigidBodyPenalisation::rigidBodyPenalisation
     fractionHold_(false),
     body_(),
     displacement_(),
+    displacedBefore_(false),
     chi_
     (
         IOobject
@@ -638,6 +639,24 @@ void Foam::fv::rigidBodyPenalisation::correct(volScalarField& alpha)
 
     const liquidDisplacement::result res =
         displacement_->displace(alpha, chiSwept, d, gravity());
+
+    // A body that starts under water with alpha 1 inside it is emptied at
+    // once: its volume of liquid goes out, the level rises and the liquid
+    // is stirred (a neutral body then drifts)
+    const scalar startFraction = res.taken/body_->volume();
+    if (!displacedBefore_ && startFraction > 0.1)
+    {
+        WarningInFunction
+            << "Body " << name_ << " starts holding liquid of "
+            << 100*startFraction << "% of its volume (alpha inside the"
+            << " body): the displacement pushes it out in the first step,"
+            << " which raises the level and stirs the liquid." << nl
+            << "    Start with " << alphaName_ << " 0 inside the body"
+            << " (e.g. setFields with the body's region) or set"
+            << " displaceLiquid no in the coefficients of " << name_
+            << " (system/fvOptions)." << endl;
+    }
+    displacedBefore_ = true;
 
     if (res.taken > 0)
     {

@@ -224,6 +224,10 @@ class rigidBodyPenalisation
         //  (none with displaceLiquid no)
         autoPtr<liquidDisplacement> displacement_;
 
+        //- Whether the displacement has acted since the run started (the
+        //  first call warns when the body starts full of liquid)
+        bool displacedBefore_;
+
         //- Solid fraction of the current step
         volScalarField chi_;
 
