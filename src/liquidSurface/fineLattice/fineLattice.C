@@ -16,8 +16,7 @@ License
 #include "volPointInterpolation.H"
 #include "calculatedFvPatchFields.H"
 #include "DynamicField.H"
-#include "foamVtkOutput.H"
-#include "OFstream.H"
+#include "vtuPiece.H"
 #include "syncTools.H"
 #include "globalMeshData.H"
 #include "treeBoundBox.H"
@@ -1530,32 +1529,8 @@ void Foam::fineLattice::writeVtu
     const label nPoints = points_.size();
     const label nCubes = cells_.size()*r_*r_*r_;
 
-    OFstream os(file);
-    autoPtr<vtk::formatter> fmtPtr =
-        vtk::newFormatter(os.stdStream(), vtk::formatType::INLINE_BASE64);
-    vtk::formatter& fmt = fmtPtr();
-
-    fmt.xmlHeader()
-        .beginVTKFile<vtk::fileTag::UNSTRUCTURED_GRID>();
-    fmt.tag
-    (
-        vtk::fileTag::PIECE,
-        vtk::fileAttr::NUMBER_OF_POINTS, nPoints,
-        vtk::fileAttr::NUMBER_OF_CELLS, nCubes
-    );
-
-    fmt.tag(vtk::fileTag::POINTS)
-        .beginDataArray<float, 3>(vtk::dataArrayAttr::POINTS);
-    fmt.writeSize(vtk::sizeofData<float, 3>(nPoints));
-    vtk::writeList(fmt, points_);
-    fmt.flush();
-    fmt.endDataArray();
-    fmt.endTag(vtk::fileTag::POINTS);
-
     // Fine cubes as hexahedra (VTK and OpenFOAM share the corner order)
     labelList connectivity(8*nCubes);
-    labelList offsets(nCubes);
-    List<uint8_t> types(nCubes, uint8_t(vtk::cellType::VTK_HEXAHEDRON));
     label cube = 0;
     forAll(cells_, ci)
     {
@@ -1570,53 +1545,31 @@ void Foam::fineLattice::writeVtu
                         connectivity[8*cube + m] =
                             node(ci, i + hexA[m], j + hexB[m], k + hexC[m]);
                     }
-                    offsets[cube] = 8*(cube + 1);
                     ++cube;
                 }
             }
         }
     }
 
-    fmt.tag(vtk::fileTag::CELLS);
-    fmt.beginDataArray<label>(vtk::dataArrayAttr::CONNECTIVITY);
-    fmt.writeSize(vtk::sizeofData<label>(connectivity.size()));
-    vtk::writeList(fmt, connectivity);
-    fmt.flush();
-    fmt.endDataArray();
-    fmt.beginDataArray<label>(vtk::dataArrayAttr::OFFSETS);
-    fmt.writeSize(vtk::sizeofData<label>(nCubes));
-    vtk::writeList(fmt, offsets);
-    fmt.flush();
-    fmt.endDataArray();
-    fmt.beginDataArray<uint8_t>(vtk::dataArrayAttr::TYPES);
-    fmt.writeSize(vtk::sizeofData<uint8_t>(nCubes));
-    vtk::writeList(fmt, types);
-    fmt.flush();
-    fmt.endDataArray();
-    fmt.endTag(vtk::fileTag::CELLS);
+    vtuPiece vtu
+    (
+        file, points_, vtk::cellType::VTK_HEXAHEDRON, 8, connectivity
+    );
 
-    fmt.tag(vtk::fileTag::POINT_DATA);
     const scalarField zero(nPoints, Zero);
-    const scalarField* fields[3] =
-    {
-        &fraction,
-        gridFraction_.size() ? &gridFraction_ : &zero,
-        particleFraction_.size() ? &particleFraction_ : &zero
-    };
-    const char* names[3] = {"fraction", "gridFraction", "particleFraction"};
-    for (label fieldi = 0; fieldi < 3; ++fieldi)
-    {
-        fmt.beginDataArray<float>(names[fieldi]);
-        fmt.writeSize(vtk::sizeofData<float>(nPoints));
-        vtk::writeList(fmt, *fields[fieldi]);
-        fmt.flush();
-        fmt.endDataArray();
-    }
-    fmt.endTag(vtk::fileTag::POINT_DATA);
-
-    fmt.endTag(vtk::fileTag::PIECE);
-    fmt.endTag(vtk::fileTag::UNSTRUCTURED_GRID);
-    fmt.endVTKFile();
+    vtu.beginPointData();
+    vtu.write("fraction", fraction);
+    vtu.write
+    (
+        "gridFraction", gridFraction_.size() ? gridFraction_ : zero
+    );
+    vtu.write
+    (
+        "particleFraction",
+        particleFraction_.size() ? particleFraction_ : zero
+    );
+    vtu.endPointData();
+    vtu.close();
 }
 
 

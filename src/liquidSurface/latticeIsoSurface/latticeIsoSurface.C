@@ -16,7 +16,7 @@ License
 #include "Map.H"
 #include "DynamicField.H"
 #include "foamVtkSurfaceWriter.H"
-#include "foamVtkOutput.H"
+#include "vtuPiece.H"
 #include "OFstream.H"
 #include "mergePoints.H"
 #include "Pstream.H"
@@ -718,87 +718,23 @@ void Foam::latticeIsoSurface::write
 
 void Foam::latticeIsoSurface::writeVtu(const fileName& file) const
 {
-    const label nPoints = points_.size();
-    const label nFaces = faces_.size();
-
-    OFstream os(file);
-    autoPtr<vtk::formatter> fmtPtr =
-        vtk::newFormatter(os.stdStream(), vtk::formatType::INLINE_BASE64);
-    vtk::formatter& fmt = fmtPtr();
-
-    fmt.xmlHeader()
-        .beginVTKFile<vtk::fileTag::UNSTRUCTURED_GRID>();
-    fmt.tag
-    (
-        vtk::fileTag::PIECE,
-        vtk::fileAttr::NUMBER_OF_POINTS, nPoints,
-        vtk::fileAttr::NUMBER_OF_CELLS, nFaces
-    );
-
-    // Points
-    fmt.tag(vtk::fileTag::POINTS)
-        .beginDataArray<float, 3>(vtk::dataArrayAttr::POINTS);
-    fmt.writeSize(vtk::sizeofData<float, 3>(nPoints));
-    vtk::writeList(fmt, points_);
-    fmt.flush();
-    fmt.endDataArray();
-    fmt.endTag(vtk::fileTag::POINTS);
-
-    // Triangles
-    labelList connectivity(3*nFaces);
-    labelList offsets(nFaces);
-    List<uint8_t> types(nFaces, uint8_t(vtk::cellType::VTK_TRIANGLE));
+    labelList connectivity(3*faces_.size());
     forAll(faces_, facei)
     {
         for (label i = 0; i < 3; ++i)
         {
             connectivity[3*facei + i] = faces_[facei][i];
         }
-        offsets[facei] = 3*(facei + 1);
     }
 
-    fmt.tag(vtk::fileTag::CELLS);
-
-    fmt.beginDataArray<label>(vtk::dataArrayAttr::CONNECTIVITY);
-    fmt.writeSize(vtk::sizeofData<label>(connectivity.size()));
-    vtk::writeList(fmt, connectivity);
-    fmt.flush();
-    fmt.endDataArray();
-
-    fmt.beginDataArray<label>(vtk::dataArrayAttr::OFFSETS);
-    fmt.writeSize(vtk::sizeofData<label>(nFaces));
-    vtk::writeList(fmt, offsets);
-    fmt.flush();
-    fmt.endDataArray();
-
-    fmt.beginDataArray<uint8_t>(vtk::dataArrayAttr::TYPES);
-    fmt.writeSize(vtk::sizeofData<uint8_t>(nFaces));
-    vtk::writeList(fmt, types);
-    fmt.flush();
-    fmt.endDataArray();
-
-    fmt.endTag(vtk::fileTag::CELLS);
-
-    // Normals
-    fmt.tag(vtk::fileTag::POINT_DATA);
-    fmt.beginDataArray<float, 3>("Normals");
-    fmt.writeSize(vtk::sizeofData<float, 3>(nPoints));
-    vtk::writeList(fmt, pointNormals_);
-    fmt.flush();
-    fmt.endDataArray();
-    fmt.endTag(vtk::fileTag::POINT_DATA);
-
-    fmt.tag(vtk::fileTag::CELL_DATA);
-    fmt.beginDataArray<float, 3>("Normals");
-    fmt.writeSize(vtk::sizeofData<float, 3>(nFaces));
-    vtk::writeList(fmt, faceNormals_);
-    fmt.flush();
-    fmt.endDataArray();
-    fmt.endTag(vtk::fileTag::CELL_DATA);
-
-    fmt.endTag(vtk::fileTag::PIECE);
-    fmt.endTag(vtk::fileTag::UNSTRUCTURED_GRID);
-    fmt.endVTKFile();
+    vtuPiece vtu(file, points_, vtk::cellType::VTK_TRIANGLE, 3, connectivity);
+    vtu.beginPointData();
+    vtu.write("Normals", pointNormals_);
+    vtu.endPointData();
+    vtu.beginCellData();
+    vtu.write("Normals", faceNormals_);
+    vtu.endCellData();
+    vtu.close();
 }
 
 

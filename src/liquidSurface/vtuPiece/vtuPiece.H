@@ -1,0 +1,117 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     | built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM is.
+
+Class
+    Foam::vtuPiece
+
+Description
+    One VTK XML UnstructuredGrid file (.vtu, one piece, inline base64) of
+    points and cells of one VTK cell type, for the readers that have no
+    PolyData reader (meshio): the surface's triangles and the fine
+    lattice's cubes are written through it.
+
+    The constructor writes the header, the points and the cells; point and
+    cell data follow with beginPointData()/beginCellData(), an array each
+    with write(), and the file is closed with close().  Built on
+    OpenFOAM's vtk::formatter (foamVtkOutput), which has no writer for
+    arbitrary cells in v1912.
+
+Usage
+    \verbatim
+    vtuPiece vtu(file, points, vtk::cellType::VTK_TRIANGLE, 3, vertices);
+    vtu.beginPointData();
+    vtu.write("Normals", pointNormals);
+    vtu.endPointData();
+    vtu.close();
+    \endverbatim
+
+SourceFiles
+    vtuPiece.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef vtuPiece_H
+#define vtuPiece_H
+
+#include "foamVtkOutput.H"
+#include "OFstream.H"
+#include "pointField.H"
+#include "scalarField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class vtuPiece Declaration
+\*---------------------------------------------------------------------------*/
+
+class vtuPiece
+{
+    // Private Data
+
+        //- The file
+        OFstream os_;
+
+        //- The VTK XML formatter on it
+        autoPtr<vtk::formatter> format_;
+
+        //- Number of points and cells
+        const label nPoints_;
+        const label nCells_;
+
+
+public:
+
+    // Constructors
+
+        //- Open the file and write the points and the cells: all cells of
+        //  one type with nVertices each, their point labels one cell after
+        //  the other in vertices
+        vtuPiece
+        (
+            const fileName& file,
+            const UList<point>& points,
+            const vtk::cellType type,
+            const label nVertices,
+            const labelUList& vertices
+        );
+
+
+    // Member Functions
+
+        //- Begin and end the point data arrays
+        void beginPointData();
+        void endPointData();
+
+        //- Begin and end the cell data arrays
+        void beginCellData();
+        void endCellData();
+
+        //- One data array of point or cell values (float on disk)
+        void write(const word& name, const UList<scalar>& values);
+        void write(const word& name, const UList<vector>& values);
+
+        //- End the piece and the file
+        void close();
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
