@@ -203,8 +203,12 @@ Foam::alphaBounding::alphaBounding
 :
     mesh_(mesh),
     nPasses_(nPasses),
-    tolerance_(tolerance)
-{}
+    tolerance_(tolerance),
+    procFaces_(),
+    nbrV_()
+{
+    processorNeighbours(procFaces_, nbrV_);
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -245,9 +249,8 @@ Foam::label Foam::alphaBounding::correct(volScalarField& alpha) const
     }
 
     // Neighbours across processor faces (none in serial)
-    labelListList procFaces;
-    scalarField nbrV;
-    processorNeighbours(procFaces, nbrV);
+    const labelListList& procFaces = procFaces_;
+    const scalarField& nbrV = nbrV_;
 
     const label nInternal = mesh_.nInternalFaces();
     const labelUList& owner = mesh_.faceOwner();

@@ -75,6 +75,11 @@ class alphaBounding
         //- Departures from [0, 1] up to this are left alone (round-off)
         const scalar tolerance_;
 
+        //- Each cell's processor faces and the volumes of the cells across
+        //  them (processorNeighbours, made at construction)
+        labelListList procFaces_;
+        scalarField nbrV_;
+
 
     // Private Member Functions
 

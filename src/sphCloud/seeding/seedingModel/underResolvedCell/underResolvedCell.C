@@ -209,24 +209,6 @@ bool Foam::seedingModels::underResolvedCell::underResolved
 }
 
 
-bool Foam::seedingModels::underResolvedCell::selected
-(
-    const label celli,
-    const scalar alpha,
-    const vector& U,
-    const vector& nOut,
-    const scalar dt
-) const
-{
-    if (outwardOnly_ && (U & nOut) <= 0)
-    {
-        return false;
-    }
-
-    return underResolved(celli, alpha, U, dt);
-}
-
-
 Foam::scalar Foam::seedingModels::underResolvedCell::particleVolume
 (
     const label celli
@@ -290,7 +272,7 @@ Foam::label Foam::seedingModels::underResolvedCell::seed
         (
             mag(nOut) == 0
          || (bodies_ && bodies_->covered(celli))
-         || !selected(celli, alpha[celli], U[celli], nOut, dt)
+         || (outwardOnly_ && (U[celli] & nOut) <= 0)
         )
         {
             continue;

@@ -176,16 +176,6 @@ public:
             const scalar dt
         ) const;
 
-        //- Whether a cell meets eq. 1 (and the surface/outward tests)
-        bool selected
-        (
-            const label celli,
-            const scalar alpha,
-            const vector& U,
-            const vector& nOut,
-            const scalar dt
-        ) const;
-
         //- Particle volume used in cell celli [m^3]
         scalar particleVolume(const label celli) const;
 
