@@ -88,7 +88,7 @@ def bench_tank(root, counts, refinement):
             "locate", "lattice", "interpolate", "splat", "fraction", "iso",
             "write", "total", "particlesPerSecond",
             "splatParticlesPerSecond", "fineCellsPerSecond",
-            "peakMemoryGrowthMB", "badEdges",
+            "peakMemoryGrowthMB", "badEdges", "splatVolumeError",
         )))
     return rows
 
@@ -172,13 +172,17 @@ def main():
     lines = [
         f"Surface step for one write time, 32 x 32 x 48 tank (49152 cells),"
         f" refinement {args.refinement}, one core; CPU seconds (cpuTime, "
-        f"0.01 s resolution):",
+        f"0.01 s resolution). The step is given the particles with their "
+        f"cells, as a run's cloud (and the utility, from the cloud's "
+        f"positions file) has them: 'locate' is the bench finding the cells "
+        f"of its synthetic particles (mesh findCell), shown but not in "
+        f"'total' or the rates.",
         "",
         "| particles | refined cells | fine cells | triangles | locate | "
         "lattice | interp. | splat | combine+match | iso | write | total | "
         "particles/s | splat particles/s | fine cells/s | peak memory "
-        "growth [MB] |",
-        "|" + "---|" * 16,
+        "growth [MB] | splat volume error |",
+        "|" + "---|" * 17,
     ]
     for r in rows:
         lines.append(
@@ -190,7 +194,8 @@ def main():
             f"{r['total']:.2f} | {r['particlesPerSecond']:.3g} | "
             f"{r['splatParticlesPerSecond']:.3g} | "
             f"{r['fineCellsPerSecond']:.3g} | "
-            f"{r['peakMemoryGrowthMB']:.0f} |")
+            f"{r['peakMemoryGrowthMB']:.0f} | "
+            f"{r['splatVolumeError']:.1e} |")
     if share:
         lines += [
             "",

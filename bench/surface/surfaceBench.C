@@ -23,7 +23,10 @@ Description
     matching, step 3 (iso-surface) and the writing of the files.  Prints
     the throughput in particles per second (particles over the whole step
     and over the splat alone) and fine cells per second, and the growth of
-    the peak resident memory (VmHWM) over the step.
+    the peak resident memory (VmHWM) over the step.  The step is given the
+    particles with their cells, as a run's cloud and the utility (from the
+    cloud's positions file) have them: locating the bench's particles
+    (mesh findCell) is timed apart and not counted.
 
 Usage
     \verbatim
@@ -161,9 +164,11 @@ int main(int argc, char *argv[])
     }
     const label memEnd = peakKb();
 
+    // The surface step proper: a run's cloud (and the utility, from the
+    // cloud's positions file) gives each particle with its cell, so the
+    // locating above is the bench's set-up and not counted
     const scalar total =
-        tLocate + tLattice + tInterpolate + tSplat + tFraction + tIso
-      + tWrite;
+        tLattice + tInterpolate + tSplat + tFraction + tIso + tWrite;
     const label fineCells = lattice.cells().size()*r*r*r;
 
     Info<< "cells " << mesh.nCells()
@@ -188,6 +193,8 @@ int main(int argc, char *argv[])
         << " fineCellsPerSecond " << fineCells/max(total, SMALL) << nl
         << "peakMemoryGrowthMB " << (memEnd - memStart)/1024.0
         << " peakMemoryMB " << memEnd/1024.0 << nl
+        << "splatVolumeError "
+        << (lattice.particleVolume() - sum(volumes))/sum(volumes) << nl
         << "surfaceVolume " << surface.volume()
         << " badEdges " << surface.nBadEdges() << nl
         << "End" << nl;

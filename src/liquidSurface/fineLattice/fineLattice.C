@@ -65,8 +65,10 @@ namespace Foam
         scalarField nbrMax;
         syncTools::swapBoundaryCellList(mesh, cellMax, nbrMax);
 
+        // Once per cell holding particles (-1: not yet computed)
         const labelListList& cellCells = mesh.cellCells();
         const cellList& meshCells = mesh.cells();
+        scalarField cellSpacing(mesh.nCells(), -1);
         scalarField sp(particleCells.size(), Zero);
         forAll(particleCells, parti)
         {
@@ -75,20 +77,24 @@ namespace Foam
             {
                 continue;
             }
-            scalar v = cellMax[celli];
-            for (const label nbr : cellCells[celli])
+            if (cellSpacing[celli] < 0)
             {
-                v = max(v, cellMax[nbr]);
-            }
-            for (const label facei : meshCells[celli])
-            {
-                if (!mesh.isInternalFace(facei))
+                scalar v = cellMax[celli];
+                for (const label nbr : cellCells[celli])
                 {
-                    v = max(v, nbrMax[facei - mesh.nInternalFaces()]);
+                    v = max(v, cellMax[nbr]);
                 }
+                for (const label facei : meshCells[celli])
+                {
+                    if (!mesh.isInternalFace(facei))
+                    {
+                        v = max(v, nbrMax[facei - mesh.nInternalFaces()]);
+                    }
+                }
+                cellSpacing[celli] =
+                    max(kernelScale*cbrt(v), cbrt(mesh.V()[celli])/r);
             }
-            sp[parti] =
-                max(kernelScale*cbrt(v), cbrt(mesh.V()[celli])/r);
+            sp[parti] = cellSpacing[celli];
         }
         return sp;
     }
@@ -96,19 +102,15 @@ namespace Foam
     //- Support radius of the quadratic B-spline, in kernel spacings
     static const scalar kernelSupport = 1.5;
 
-    //- Quadratic B-spline (partition of unity on a unit lattice)
+    //- Quadratic B-spline (partition of unity on a unit lattice), written
+    //  without branches (selects), as the splat evaluates it for every
+    //  node near a particle, where taken and not taken alternate at random
     static inline scalar bspline2(const scalar q)
     {
         const scalar a = mag(q);
-        if (a < 0.5)
-        {
-            return 0.75 - a*a;
-        }
-        if (a < 1.5)
-        {
-            return 0.5*sqr(1.5 - a);
-        }
-        return 0;
+        const scalar outer = max(1.5 - a, 0);
+        const scalar inner = 0.75 - a*a;
+        return a < 0.5 ? inner : 0.5*outer*outer;
     }
 }
 
@@ -156,13 +158,18 @@ void Foam::fineLattice::cellsInBox
     const label seed,
     const boundBox& bb,
     DynamicList<label>& found,
-    bitSet& visited
+    walkScratch& scratch
 ) const
 {
     const labelListList& cellCells = mesh_.cellCells();
 
-    DynamicList<label> front(1, seed);
-    DynamicList<label> touched(1, seed);
+    DynamicList<label>& front = scratch.front;
+    DynamicList<label>& touched = scratch.touched;
+    bitSet& visited = scratch.visited;
+    front.clear();
+    touched.clear();
+    front.append(seed);
+    touched.append(seed);
     visited.set(seed);
 
     while (front.size())
@@ -268,33 +275,170 @@ void Foam::fineLattice::gatherParticles
 }
 
 
-bool Foam::fineLattice::kernelCells
+void Foam::fineLattice::groupParticles()
+{
+    const label nCells = mesh_.nCells();
+    const label nBuckets = r_*r_*r_;
+
+    // The owned particles in hex cells, and their part of the cell's box
+    labelList bucket(parts_.size(), -1);
+    labelList perBucket(nBuckets + 1, 0);
+    labelList perCell(nCells + 1, 0);
+    label nForeign = 0;
+    forAll(parts_, parti)
+    {
+        if (partPoly_[parti])
+        {
+            continue;
+        }
+        const label celli = partCells_[parti];
+        if (celli < 0)
+        {
+            nForeign += !partOwned_.test(parti);
+            continue;
+        }
+        const boundBox& bb = cellBb_[celli];
+        const vector t = cmptDivide(parts_[parti] - bb.min(), bb.span());
+        label ijk[3];
+        for (direction d = 0; d < 3; ++d)
+        {
+            ijk[d] = min(max(label(r_*t[d]), 0), r_ - 1);
+        }
+        const label b = ijk[0] + r_*(ijk[1] + r_*ijk[2]);
+        bucket[parti] = b;
+        ++perBucket[b + 1];
+        ++perCell[celli + 1];
+    }
+    for (label b = 0; b < nBuckets; ++b)
+    {
+        perBucket[b + 1] += perBucket[b];
+    }
+    for (label c = 0; c < nCells; ++c)
+    {
+        perCell[c + 1] += perCell[c];
+    }
+
+    // Two stable counting sorts: by part, then by cell
+    const label nInCells = perCell[nCells];
+    labelList byBucket(nInCells);
+    forAll(parts_, parti)
+    {
+        if (bucket[parti] >= 0)
+        {
+            byBucket[perBucket[bucket[parti]]++] = parti;
+        }
+    }
+    labelList order(parts_.size());
+    for (const label parti : byBucket)
+    {
+        order[perCell[partCells_[parti]]++] = parti;
+    }
+    label k = nInCells;
+    forAll(parts_, parti)
+    {
+        if (!partPoly_[parti] && partCells_[parti] < 0
+         && !partOwned_.test(parti))
+        {
+            order[k++] = parti;
+        }
+    }
+    const label nGrouped = k;
+    forAll(parts_, parti)
+    {
+        if (partPoly_[parti] || (partCells_[parti] < 0
+         && partOwned_.test(parti)))
+        {
+            order[k++] = parti;
+        }
+    }
+
+    // Groups: runs of the same cell and part; then one per foreign particle
+    DynamicList<label> start(nInCells/4 + nForeign + 1);
+    for (label k = 0; k < nInCells; ++k)
+    {
+        if
+        (
+            k == 0
+         || partCells_[order[k]] != partCells_[order[k - 1]]
+         || bucket[order[k]] != bucket[order[k - 1]]
+        )
+        {
+            start.append(k);
+        }
+    }
+    for (label k = nInCells; k <= nGrouped; ++k)
+    {
+        start.append(k);
+    }
+    groupStart_.transfer(start);
+
+    // The particles' data in group order, so that the splat reads them in
+    // sequence (in their given order, spread over the memory, every read
+    // of a particle missed the cache); partIndex_ keeps the given order
+    parts_ = pointField(UIndirectList<point>(parts_, order));
+    partCells_ = labelList(UIndirectList<label>(partCells_, order));
+    partVolumes_ = scalarField(UIndirectList<scalar>(partVolumes_, order));
+    partSpacing_ = scalarField(UIndirectList<scalar>(partSpacing_, order));
+    partTentSpacing_ =
+        scalarField(UIndirectList<scalar>(partTentSpacing_, order));
+    partPoly_ = labelList(UIndirectList<label>(partPoly_, order));
+    bitSet owned(order.size());
+    forAll(order, i)
+    {
+        owned.set(i, partOwned_.test(order[i]));
+    }
+    partOwned_.transfer(owned);
+    partIndex_.transfer(order);
+}
+
+
+Foam::boundBox Foam::fineLattice::supportBox(const label parti) const
+{
+    const vector H(vector::uniform(kernelSupport*partSpacing_[parti]));
+    return boundBox(parts_[parti] - H, parts_[parti] + H);
+}
+
+
+void Foam::fineLattice::groupBoxes
 (
-    const label parti,
+    const label groupi,
+    boundBox& all,
+    boundBox& common
+) const
+{
+    all = boundBox::invertedBox;
+    common = boundBox::greatBox;
+    for (const label parti : group(groupi))
+    {
+        const boundBox bb(supportBox(parti));
+        all.add(bb);
+        common.min() = max(common.min(), bb.min());
+        common.max() = min(common.max(), bb.max());
+    }
+}
+
+
+void Foam::fineLattice::groupCells
+(
+    const label groupi,
+    const boundBox& bb,
     DynamicList<label>& found,
-    bitSet& visited
+    walkScratch& scratch
 ) const
 {
     found.clear();
-    if (partPoly_[parti])
-    {
-        return false;
-    }
-    const point& x = parts_[parti];
-    const scalar H = kernelSupport*partSpacing_[parti];
-    const boundBox bb(x - vector::uniform(H), x + H*vector::one);
+    const label parti = group(groupi)[0];
     const label celli = partCells_[parti];
 
     if (celli >= 0)
     {
-        cellsInBox(celli, bb, found, visited);
+        cellsInBox(celli, bb, found, scratch);
     }
-    else if (!partOwned_.test(parti) && bb.overlaps(localBounds_))
+    else if (bb.overlaps(localBounds_))
     {
         // Another processor's particle: the cells of this one in reach
         found.append(mesh_.cellTree().findBox(treeBoundBox(bb)));
     }
-    return found.size();
 }
 
 
@@ -735,7 +879,9 @@ Foam::fineLattice::fineLattice
     partOwned_(),
     localBounds_(),
     orderTol_(1e-10*mesh.bounds().mag()),
-    cellBb_()
+    cellBb_(),
+    partIndex_(),
+    groupStart_(1, 0)
 {
     if (r_ < 1)
     {
@@ -809,19 +955,39 @@ Foam::fineLattice::fineLattice
         );
     }
 
-    // Cells within reach of a particle kernel
+    // Cells within reach of a particle kernel: found once per group of
+    // particles (from the union of their supports), then kept if in reach
+    // of one of them (at once where all the supports overlap)
+    groupParticles();
     bitSet particleCells(mesh_.nCells());
-    bitSet visited(mesh_.nCells());
+    walkScratch scratch(mesh_.nCells());
     DynamicList<label> found;
-    forAll(parts_, parti)
+    for (label groupi = 0; groupi < nGroups(); ++groupi)
     {
-        if (!kernelCells(parti, found, visited))
-        {
-            continue;
-        }
+        boundBox all, common;
+        groupBoxes(groupi, all, common);
+        groupCells(groupi, all, found, scratch);
+        const bool haveCommon = common.valid();
         for (const label c : found)
         {
-            particleCells.set(c);
+            if (particleCells.test(c))
+            {
+                continue;
+            }
+            const boundBox& bb = cellBb_[c];
+            if (haveCommon && common.overlaps(bb))
+            {
+                particleCells.set(c);
+                continue;
+            }
+            for (const label parti : group(groupi))
+            {
+                if (supportBox(parti).overlaps(bb))
+                {
+                    particleCells.set(c);
+                    break;
+                }
+            }
         }
     }
 
@@ -902,29 +1068,41 @@ void Foam::fineLattice::splat()
     polyLiquid_.setSize(nonHexActive_.size());
     polyLiquid_ = Zero;
 
-    labelList stamp(points_.size(), -1);
-    bitSet visited(mesh_.nCells());
-    DynamicList<label> found;
-    DynamicList<label> nodes;
-    DynamicList<scalar> weights;
-    DynamicList<scalar> tents;
-
-    // The nodes of this processor in reach of particle parti, with the
-    // kernel and tent weights and their sums times the dual volumes
-    auto collect = [&](const label parti, scalar& sumWV, scalar& sumTV)
+    // Particles that are lost or in non-hex cells (not in any group)
+    forAll(parts_, parti)
     {
-        nodes.clear();
-        weights.clear();
-        tents.clear();
-        sumWV = 0;
-        sumTV = 0;
-        if (!kernelCells(parti, found, visited))
+        const label celli = partCells_[parti];
+        if (!partOwned_.test(parti))
         {
-            return;
+            continue;
         }
-        const point& x = parts_[parti];
-        const scalar sp = partSpacing_[parti];
-        const scalar a = partTentSpacing_[parti];
+        if (celli < 0)
+        {
+            ++nLostParticles_;
+        }
+        else if (partPoly_[parti])
+        {
+            polyLiquid_[polyIndex[celli]] += partVolumes_[parti];
+        }
+    }
+
+    // The nodes in reach of a group of particles: those of the refined
+    // cells found for it that lie in the union of their supports, with
+    // their positions side by side for the particles' scans
+    labelList stamp(points_.size(), -1);
+    walkScratch scratch(mesh_.nCells());
+    DynamicList<label> found;
+    DynamicList<label> candidates;
+    DynamicField<point> candidatePoints;
+    DynamicField<scalar> candidateVolumes;
+    auto groupNodes = [&](const label groupi, const label mark)
+    {
+        boundBox all, common;
+        groupBoxes(groupi, all, common);
+        groupCells(groupi, all, found, scratch);
+        candidates.clear();
+        candidatePoints.clear();
+        candidateVolumes.clear();
         for (const label c : found)
         {
             const label ci = refinedIndex[c];
@@ -934,89 +1112,127 @@ void Foam::fineLattice::splat()
             }
             for (const label n : cellNodes_[ci])
             {
-                if (stamp[n] == parti)
+                if (stamp[n] != mark)
                 {
-                    continue;
-                }
-                stamp[n] = parti;
-
-                const vector d = (points_[n] - x)/sp;
-                const scalar w =
-                    bspline2(d.x())*bspline2(d.y())*bspline2(d.z());
-                if (w > 0)
-                {
-                    const vector e = (points_[n] - x)/a;
-                    const scalar t =
-                        max(1 - mag(e.x()), 0)*max(1 - mag(e.y()), 0)
-                       *max(1 - mag(e.z()), 0);
-                    nodes.append(n);
-                    weights.append(w);
-                    tents.append(t);
-                    sumWV += w*volumes_[n];
-                    sumTV += t*volumes_[n];
+                    stamp[n] = mark;
+                    if (all.contains(points_[n]))
+                    {
+                        candidates.append(n);
+                        candidatePoints.append(points_[n]);
+                        candidateVolumes.append(volumes_[n]);
+                    }
                 }
             }
         }
     };
 
+    // The candidate nodes in reach of particle parti (their indices in
+    // the candidate list), with the kernel and tent weights and their sums
+    // times the dual volumes: the splat's innermost loop, over about 4^3
+    // candidates per particle of which 3^3 are in reach
+    List<label> inReach;
+    List<scalar> weights;
+    List<scalar> tents;
+    label nInReach = 0;
+    auto collect = [&](const label parti, scalar& sumWV, scalar& sumTV)
+    {
+        const label nCand = candidates.size();
+        if (inReach.size() < nCand)
+        {
+            inReach.setSize(2*nCand);
+            weights.setSize(2*nCand);
+            tents.setSize(2*nCand);
+        }
+        nInReach = 0;
+        sumWV = 0;
+        sumTV = 0;
+        const point& x = parts_[parti];
+        const scalar is = 1/partSpacing_[parti];
+        const scalar ia = 1/partTentSpacing_[parti];
+        const point* pts = candidatePoints.cdata();
+        const scalar* vols = candidateVolumes.cdata();
+        for (label k = 0; k < nCand; ++k)
+        {
+            const vector q = (pts[k] - x)*is;
+            if
+            (
+                mag(q.x()) >= kernelSupport
+             || mag(q.y()) >= kernelSupport
+             || mag(q.z()) >= kernelSupport
+            )
+            {
+                continue;
+            }
+            const vector e = (pts[k] - x)*ia;
+            const scalar w = bspline2(q.x())*bspline2(q.y())*bspline2(q.z());
+            const scalar t =
+                max(1 - mag(e.x()), 0)*max(1 - mag(e.y()), 0)
+               *max(1 - mag(e.z()), 0);
+            inReach[nInReach] = k;
+            weights[nInReach] = w;
+            tents[nInReach] = t;
+            ++nInReach;
+            sumWV += w*vols[k];
+            sumTV += t*vols[k];
+        }
+    };
+
     // Kernel sums: over all processors' nodes in a parallel run (the
-    // dual volumes of nodes on processor faces are split between them)
+    // dual volumes of nodes on processor faces are split between them),
+    // so a first pass sums (by the particles' gathered order, the same on
+    // every processor) and the second splats
     const label nParts = parts_.size();
-    scalarField sumWV(nParts, Zero);
-    scalarField sumTV(nParts, Zero);
+    scalarField sumWV;
+    scalarField sumTV;
     const bool twoPass = Pstream::parRun();
     if (twoPass)
     {
-        forAll(parts_, parti)
+        sumWV.setSize(nParts, Zero);
+        sumTV.setSize(nParts, Zero);
+        for (label groupi = 0; groupi < nGroups(); ++groupi)
         {
-            collect(parti, sumWV[parti], sumTV[parti]);
+            groupNodes(groupi, groupi);
+            for (const label parti : group(groupi))
+            {
+                const label i = partIndex_[parti];
+                collect(parti, sumWV[i], sumTV[i]);
+            }
         }
         Pstream::listCombineGather(sumWV, plusEqOp<scalar>());
         Pstream::listCombineScatter(sumWV);
         Pstream::listCombineGather(sumTV, plusEqOp<scalar>());
         Pstream::listCombineScatter(sumTV);
-        stamp = -1;
     }
 
-    forAll(parts_, parti)
+    for (label groupi = 0; groupi < nGroups(); ++groupi)
     {
-        const label celli = partCells_[parti];
-        const bool owned = partOwned_.test(parti);
-        if (owned && celli < 0)
+        groupNodes(groupi, nGroups() + groupi);
+        for (const label parti : group(groupi))
         {
-            ++nLostParticles_;
-            continue;
-        }
-        if (partPoly_[parti])
-        {
-            if (owned)
+            const bool owned = partOwned_.test(parti);
+            scalar wv, tv;
+            collect(parti, wv, tv);
+            if (twoPass)
             {
-                polyLiquid_[polyIndex[celli]] += partVolumes_[parti];
+                wv = sumWV[partIndex_[parti]];
+                tv = sumTV[partIndex_[parti]];
             }
-            continue;
-        }
+            if (wv <= 0)
+            {
+                nLostParticles_ += owned;
+                continue;
+            }
 
-        scalar wv, tv;
-        collect(parti, wv, tv);
-        if (twoPass)
-        {
-            wv = sumWV[parti];
-            tv = sumTV[parti];
-        }
-        if (wv <= 0)
-        {
-            nLostParticles_ += owned;
-            continue;
-        }
-
-        // The kernel carries the particle's volume; so does the tent, the
-        // liquid the volume matching aims at, with short tails
-        const scalar scale = partVolumes_[parti]/wv;
-        const scalar tentScale = tv > 0 ? partVolumes_[parti]/tv : 0;
-        forAll(nodes, i)
-        {
-            particleFraction_[nodes[i]] += scale*weights[i];
-            tentFraction_[nodes[i]] += tentScale*tents[i];
+            // The kernel carries the particle's volume; so does the tent,
+            // the liquid the volume matching aims at, with short tails
+            const scalar scale = partVolumes_[parti]/wv;
+            const scalar tentScale = tv > 0 ? partVolumes_[parti]/tv : 0;
+            for (label i = 0; i < nInReach; ++i)
+            {
+                const label n = candidates[inReach[i]];
+                particleFraction_[n] += scale*weights[i];
+                tentFraction_[n] += tentScale*tents[i];
+            }
         }
     }
 }

@@ -64,7 +64,13 @@ Description
     particles); hence the default kernelScale 2.5, whose blur the volume
     matching below takes back.  Each particle's volume is also spread by a
     tent of spacing max(d, h) (short tails): the liquid per cell that the
-    volume matching aims at.
+    volume matching aims at.  A kernel reaches the nodes within its
+    support of the cells that connect to the particle's cell through cells
+    overlapping the supports of its group (the particles of one r-th of
+    the cell per direction), so it does not reach round a wall; the
+    particles of a group share that walk and its node list, and are
+    stored in group order, which makes the splat about 3e6 particles per
+    second per core (bench/surface).
 
     Combination, the particles predominating: with alphaTotal the cell
     liquid fraction of grid plus splatted particles and g_total its
@@ -233,6 +239,31 @@ private:
         //- Bounding box of every cell (the kernel walks test them)
         List<boundBox> cellBb_;
 
+        //- Index of each particle in the order given (in a parallel run:
+        //  in the order gathered, the same on all processors); the
+        //  particles are kept in kernel group order (groupParticles())
+        labelList partIndex_;
+
+        //- Start of each kernel group; the particles after the last one
+        //  (in non-hex cells or lost) are in none
+        labelList groupStart_;
+
+
+    // Private Classes
+
+        //- Scratch space of the cell walks, left clear by each walk
+        struct walkScratch
+        {
+            DynamicList<label> front;
+            DynamicList<label> touched;
+            bitSet visited;
+
+            explicit walkScratch(const label nCells)
+            :
+                visited(nCells)
+            {}
+        };
+
 
     // Private Member Functions
 
@@ -248,14 +279,14 @@ private:
             const label k
         ) const;
 
-        //- Cells whose bounding box overlaps a box, walking from a seed;
-        //  visited is used as scratch and left clear
+        //- Cells whose bounding box overlaps a box, walking from a seed
+        //  through such cells
         void cellsInBox
         (
             const label seed,
             const boundBox& bb,
             DynamicList<label>& found,
-            bitSet& visited
+            walkScratch& scratch
         ) const;
 
         //- Build nodes (ids, positions, dual volumes) of the active cells
@@ -272,13 +303,51 @@ private:
             const labelUList& poly
         );
 
-        //- Cells of this processor within a particle's kernel support;
-        //  false if none (or the particle is in a non-hex cell)
-        bool kernelCells
+        //- Sort the particles into kernel groups, and their data into that
+        //  order.  The owned particles of one hex cell in one of the r^3
+        //  equal parts of the cell's bounding box share the walk that
+        //  finds the cells and nodes in their reach (particles in a cell
+        //  sit close together: one walk and one node list serve them
+        //  all).  Another processor's particle is a group of its own;
+        //  particles in non-hex cells or without a cell are in none.
+        void groupParticles();
+
+        //- Number of kernel groups
+        label nGroups() const
+        {
+            return groupStart_.size() - 1;
+        }
+
+        //- The particles of group i
+        labelRange group(const label i) const
+        {
+            return labelRange
+            (
+                groupStart_[i], groupStart_[i + 1] - groupStart_[i]
+            );
+        }
+
+        //- Box of a particle's kernel support
+        boundBox supportBox(const label parti) const;
+
+        //- Union and intersection of the supports of group i
+        void groupBoxes
         (
-            const label parti,
+            const label groupi,
+            boundBox& all,
+            boundBox& common
+        ) const;
+
+        //- Cells of this processor that overlap a box (the union of group
+        //  i's supports): walked from the group's cell through
+        //  overlapping cells (so kernels do not reach round walls), or, for
+        //  another processor's particle, found in the cell tree
+        void groupCells
+        (
+            const label groupi,
+            const boundBox& bb,
             DynamicList<label>& found,
-            bitSet& visited
+            walkScratch& scratch
         ) const;
 
         //- Set the centre nodes of the non-hex cells to cell values
