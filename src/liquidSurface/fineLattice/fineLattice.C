@@ -21,6 +21,7 @@ License
 #include "globalMeshData.H"
 #include "treeBoundBox.H"
 #include "indexedOctree.H"
+#include "PstreamBuffers.H"
 #include "treeDataCell.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -207,69 +208,155 @@ void Foam::fineLattice::gatherParticles
     const labelUList& poly
 )
 {
+    parts_ = positions;
+    partCells_ = cells;
+    partVolumes_ = volumes;
+    partSpacing_ = spacing;
+    partTentSpacing_ = tentSpacing;
+    partPoly_ = poly;
+    partOwned_.setSize(positions.size());
+    partOwned_ = true;
+    sendMap_.clear();
+    receiveMap_.clear();
     if (!Pstream::parRun())
     {
-        parts_ = positions;
-        partCells_ = cells;
-        partVolumes_ = volumes;
-        partSpacing_ = spacing;
-        partTentSpacing_ = tentSpacing;
-        partPoly_ = poly;
-        partOwned_.setSize(positions.size());
-        partOwned_ = true;
         return;
     }
 
+    // Every processor's bounds; a particle goes to the processors its
+    // kernel support overlaps (kernels cross processor boundaries)
     const label nProcs = Pstream::nProcs();
     const label me = Pstream::myProcNo();
-    List<pointField> allPositions(nProcs);
-    List<scalarField> allVolumes(nProcs);
-    List<scalarField> allSpacing(nProcs);
-    List<scalarField> allTent(nProcs);
-    List<labelList> allPoly(nProcs);
-    allPositions[me] = positions;
-    allVolumes[me] = volumes;
-    allSpacing[me] = spacing;
-    allTent[me] = tentSpacing;
-    allPoly[me] = poly;
-    Pstream::gatherList(allPositions);
-    Pstream::scatterList(allPositions);
-    Pstream::gatherList(allVolumes);
-    Pstream::scatterList(allVolumes);
-    Pstream::gatherList(allSpacing);
-    Pstream::scatterList(allSpacing);
-    Pstream::gatherList(allTent);
-    Pstream::scatterList(allTent);
-    Pstream::gatherList(allPoly);
-    Pstream::scatterList(allPoly);
+    List<boundBox> bounds(nProcs);
+    bounds[me] = localBounds_;
+    Pstream::gatherList(bounds);
+    Pstream::scatterList(bounds);
 
-    label n = 0;
-    for (const pointField& pf : allPositions)
+    sendMap_.setSize(nProcs);
+    receiveMap_.setSize(nProcs);
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    for (label proci = 0; proci < nProcs; ++proci)
     {
-        n += pf.size();
-    }
-    parts_.setSize(n);
-    partCells_.setSize(n);
-    partVolumes_.setSize(n);
-    partSpacing_.setSize(n);
-    partTentSpacing_.setSize(n);
-    partPoly_.setSize(n);
-    partOwned_.setSize(n);
-    partOwned_ = false;
-
-    label k = 0;
-    forAll(allPositions, proci)
-    {
-        forAll(allPositions[proci], i)
+        if (proci == me)
         {
-            parts_[k] = allPositions[proci][i];
-            partCells_[k] = (proci == me ? cells[i] : -1);
-            partVolumes_[k] = allVolumes[proci][i];
-            partSpacing_[k] = allSpacing[proci][i];
-            partTentSpacing_[k] = allTent[proci][i];
-            partPoly_[k] = allPoly[proci][i];
-            partOwned_.set(k, proci == me);
-            ++k;
+            continue;
+        }
+        DynamicList<label> send;
+        forAll(positions, parti)
+        {
+            if (cells[parti] >= 0 && !poly[parti])
+            {
+                const vector H(vector::uniform(kernelSupport*spacing[parti]));
+                const boundBox bb(positions[parti] - H, positions[parti] + H);
+                if (bb.overlaps(bounds[proci]))
+                {
+                    send.append(parti);
+                }
+            }
+        }
+        sendMap_[proci].transfer(send);
+        const labelList& map = sendMap_[proci];
+        UOPstream os(proci, buffers);
+        os  << pointField(UIndirectList<point>(positions, map))
+            << scalarField(UIndirectList<scalar>(volumes, map))
+            << scalarField(UIndirectList<scalar>(spacing, map))
+            << scalarField(UIndirectList<scalar>(tentSpacing, map));
+    }
+    buffers.finishedSends();
+
+    // The other processors' particles after this one's, by processor
+    for (label proci = 0; proci < nProcs; ++proci)
+    {
+        if (proci == me)
+        {
+            continue;
+        }
+        UIPstream is(proci, buffers);
+        const pointField x(is);
+        const scalarField v(is);
+        const scalarField sp(is);
+        const scalarField tent(is);
+
+        const label n0 = parts_.size();
+        parts_.append(x);
+        partVolumes_.append(v);
+        partSpacing_.append(sp);
+        partTentSpacing_.append(tent);
+        partCells_.setSize(n0 + x.size(), -1);
+        partPoly_.setSize(n0 + x.size(), 0);
+        partOwned_.setSize(n0 + x.size(), false);
+        receiveMap_[proci] = identity(x.size(), n0);
+    }
+}
+
+
+void Foam::fineLattice::combineKernelSums
+(
+    scalarField& sumWV,
+    scalarField& sumTV
+) const
+{
+    const label nProcs = Pstream::nProcs();
+    const label me = Pstream::myProcNo();
+
+    // The sums over this processor's nodes of the other processors'
+    // particles to their owners, which add them to their own
+    {
+        PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+        for (label proci = 0; proci < nProcs; ++proci)
+        {
+            if (proci != me)
+            {
+                const labelList& map = receiveMap_[proci];
+                UOPstream os(proci, buffers);
+                os  << scalarField(UIndirectList<scalar>(sumWV, map))
+                    << scalarField(UIndirectList<scalar>(sumTV, map));
+            }
+        }
+        buffers.finishedSends();
+        for (label proci = 0; proci < nProcs; ++proci)
+        {
+            if (proci != me)
+            {
+                UIPstream is(proci, buffers);
+                const scalarField wv(is);
+                const scalarField tv(is);
+                const labelList& map = sendMap_[proci];
+                forAll(map, i)
+                {
+                    sumWV[map[i]] += wv[i];
+                    sumTV[map[i]] += tv[i];
+                }
+            }
+        }
+    }
+
+    // The totals back to every processor holding a copy
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    for (label proci = 0; proci < nProcs; ++proci)
+    {
+        if (proci != me)
+        {
+            const labelList& map = sendMap_[proci];
+            UOPstream os(proci, buffers);
+            os  << scalarField(UIndirectList<scalar>(sumWV, map))
+                << scalarField(UIndirectList<scalar>(sumTV, map));
+        }
+    }
+    buffers.finishedSends();
+    for (label proci = 0; proci < nProcs; ++proci)
+    {
+        if (proci != me)
+        {
+            UIPstream is(proci, buffers);
+            const scalarField wv(is);
+            const scalarField tv(is);
+            const labelList& map = receiveMap_[proci];
+            forAll(map, i)
+            {
+                sumWV[map[i]] = wv[i];
+                sumTV[map[i]] = tv[i];
+            }
         }
     }
 }
@@ -880,7 +967,11 @@ Foam::fineLattice::fineLattice
     localBounds_(),
     orderTol_(1e-10*mesh.bounds().mag()),
     cellBb_(),
+    alphaPtr_(&alpha),
+    pointAlpha_(),
     partIndex_(),
+    sendMap_(),
+    receiveMap_(),
     groupStart_(1, 0)
 {
     if (r_ < 1)
@@ -898,9 +989,10 @@ Foam::fineLattice::fineLattice
             << "pure tolerance " << pureTolerance << " is not in (0, 0.5)"
             << exit(FatalError);
     }
-    const tmp<pointScalarField> tpAlpha =
-        volPointInterpolation::New(mesh_).interpolate(alpha);
-    const scalarField& pAlpha = tpAlpha().primitiveField();
+    pointAlpha_ =
+        volPointInterpolation::New(mesh_).interpolate(alpha)()
+       .primitiveField();
+    const scalarField& pAlpha = pointAlpha_;
     const labelListList& cellPoints = mesh_.cellPoints();
 
     forAll(alpha, celli)
@@ -927,8 +1019,8 @@ Foam::fineLattice::fineLattice
     }
 
     // The particles with their kernel and tent spacings (computed where
-    // they are); in a parallel run every processor gets all of them, as
-    // kernels reach across processor boundaries
+    // they are); in a parallel run a processor also gets the other
+    // processors' particles whose kernels reach its bounds
     {
         const scalarField spacing
         (
@@ -1021,14 +1113,26 @@ Foam::fineLattice::fineLattice
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::fineLattice::interpolate(const volScalarField& alpha)
+Foam::tmp<Foam::scalarField> Foam::fineLattice::pointValues
+(
+    const volScalarField& alpha
+) const
 {
-    const scalarField P
+    if (&alpha == alphaPtr_)
+    {
+        return tmp<scalarField>(pointAlpha_);
+    }
+    return tmp<scalarField>::New
     (
         volPointInterpolation::New(mesh_).interpolate(alpha)()
        .primitiveField()
     );
-    pointsToNodes(P, gridFraction_);
+}
+
+
+void Foam::fineLattice::interpolate(const volScalarField& alpha)
+{
+    pointsToNodes(pointValues(alpha)(), gridFraction_);
     setCentres(alpha.primitiveField(), gridFraction_);
 
     // Conservation of the fine field (dual-volume integral) over the
@@ -1179,8 +1283,8 @@ void Foam::fineLattice::splat()
 
     // Kernel sums: over all processors' nodes in a parallel run (the
     // dual volumes of nodes on processor faces are split between them),
-    // so a first pass sums (by the particles' gathered order, the same on
-    // every processor) and the second splats
+    // so a first pass sums (by the particles' order before grouping),
+    // the sums are combined, and the second pass splats
     const label nParts = parts_.size();
     scalarField sumWV;
     scalarField sumTV;
@@ -1198,10 +1302,7 @@ void Foam::fineLattice::splat()
                 collect(parti, sumWV[i], sumTV[i]);
             }
         }
-        Pstream::listCombineGather(sumWV, plusEqOp<scalar>());
-        Pstream::listCombineScatter(sumWV);
-        Pstream::listCombineGather(sumTV, plusEqOp<scalar>());
-        Pstream::listCombineScatter(sumTV);
+        combineKernelSums(sumWV, sumTV);
     }
 
     for (label groupi = 0; groupi < nGroups(); ++groupi)
@@ -1396,7 +1497,8 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
         (
             vpi.interpolate(alphaTotal)().primitiveField()
         );
-        const scalarField Pgrid(vpi.interpolate(alpha)().primitiveField());
+        const tmp<scalarField> tPgrid(pointValues(alpha));
+        const scalarField& Pgrid = tPgrid();
 
         // Presence of grid liquid around each point; the coarse field
         // counts in full at the points of non-hex cells
@@ -1445,12 +1547,11 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
     // bisection are summed across (syncPointList).
     const label ns = max(label(6), r_);
     const label ns3 = ns*ns*ns;
-    DynamicList<scalar> values;
-    DynamicList<scalar> weights;
 
     // The samples of a refined cell, made once (a cell serves its eight
-    // corner points)
+    // corner points), in ascending order with their prefix sums
     List<scalarField> cellSamples(cells_.size());
+    List<scalarField> cellPrefix(cells_.size());
     auto samplesOf = [&](const label cj) -> const scalarField&
     {
         scalarField& s = cellSamples[cj];
@@ -1471,6 +1572,14 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
                         );
                     }
                 }
+            }
+            std::sort(s.begin(), s.end());
+            scalarField& p = cellPrefix[cj];
+            p.setSize(ns3 + 1);
+            p[0] = 0;
+            forAll(s, si)
+            {
+                p[si + 1] = p[si] + s[si];
             }
         }
         return s;
@@ -1518,10 +1627,6 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
 
     scalarField shift(nPoints, Zero);
     bitSet done(nPoints);
-    labelList order;
-    DynamicList<scalar> sorted;
-    DynamicList<scalar> sumW;
-    DynamicList<scalar> sumWV;
 
     bitSet coupled(nPoints);
     if (Pstream::parRun())
@@ -1588,48 +1693,50 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
                 continue;
             }
 
-            values.clear();
-            weights.clear();
+            // The cells' sorted samples: the volume above a level is
+            // summed cell by cell in O(log ns^3) (the same sum as above())
+            const labelList& around = pointCells[pointi];
             scalar target = 0;
             scalar fMin = GREAT;
             scalar fMax = -GREAT;
-            sampleAround(pointi, values, weights, target, fMin, fMax);
+            for (const label celli : around)
+            {
+                const label cj = refinedIndex[celli];
+                const scalarField& cs = samplesOf(cj);
+                target += targetLiquid[cj];
+                fMin = min(fMin, cs.first());
+                fMax = max(fMax, cs.last());
+            }
             if (fMin >= 0.5 || fMax <= 0.5)
             {
                 continue;
             }
 
-            // The samples sorted, with prefix sums of w and w v: the
-            // volume above a level in O(log N) (the same sum as above())
-            sortedOrder(values, order);
-            const label nS = values.size();
-            sorted.setSize(nS);
-            sumW.setSize(nS + 1);
-            sumWV.setSize(nS + 1);
-            sumW[0] = 0;
-            sumWV[0] = 0;
-            forAll(order, si)
-            {
-                const label o = order[si];
-                sorted[si] = values[o];
-                sumW[si + 1] = sumW[si] + weights[o];
-                sumWV[si + 1] = sumWV[si] + weights[o]*values[o];
-            }
             const scalar eps = max(fMax - fMin, SMALL)/(2*ns);
             auto aboveSorted = [&](const scalar t)
             {
-                const label ia = std::lower_bound
-                (
-                    sorted.begin(), sorted.end(), t - 0.5*eps
-                ) - sorted.begin();
-                const label ib = std::lower_bound
-                (
-                    sorted.begin(), sorted.end(), t + 0.5*eps
-                ) - sorted.begin();
-                return
-                    sumW[nS] - sumW[ib]
-                  + (sumW[ib] - sumW[ia])*(0.5 - t/eps)
-                  + (sumWV[ib] - sumWV[ia])/eps;
+                scalar a = 0;
+                for (const label celli : around)
+                {
+                    const label cj = refinedIndex[celli];
+                    const scalarField& cs = cellSamples[cj];
+                    const scalarField& cp = cellPrefix[cj];
+                    const label ia = std::lower_bound
+                    (
+                        cs.begin(), cs.end(), t - 0.5*eps
+                    ) - cs.begin();
+                    const label ib = std::lower_bound
+                    (
+                        cs.begin() + ia, cs.end(), t + 0.5*eps
+                    ) - cs.begin();
+                    a += V[celli]/ns3*
+                    (
+                        ns3 - ib
+                      + (ib - ia)*(0.5 - t/eps)
+                      + (cp[ib] - cp[ia])/eps
+                    );
+                }
+                return a;
             };
             scalar t0 = fMin - eps;
             scalar t1 = fMax + eps;

@@ -101,8 +101,10 @@ Description
     with the constant fields of the unrefined cells next to them.
 
     Parallel runs: every processor builds the lattice of its own cells;
-    the particles are gathered to all (kernels cross processor faces),
-    each kernel is normalised over the processors' nodes together, the
+    a particle is also sent to the processors whose bounds its kernel
+    support overlaps (kernels cross processor faces), each kernel is
+    normalised over the processors' nodes together (the partial sums go
+    to the particle's owner and the totals back), the
     point-neighbour layers and the volume matching of points on processor
     faces are synchronised (syncTools), so each processor's nodes carry the
     serial run's values to round-off.
@@ -220,8 +222,9 @@ private:
 
         //- The particles: positions, cells (-1: not on this processor),
         //  volumes, kernel and tent spacings, in a non-hex cell (0/1),
-        //  and whether this processor holds them.  In a parallel run
-        //  every processor has all of them (kernels cross processors).
+        //  and whether this processor holds them.  In a parallel run the
+        //  other processors' particles whose kernels reach this one follow
+        //  this one's (before groupParticles() sorts them).
         pointField parts_;
         labelList partCells_;
         scalarField partVolumes_;
@@ -239,10 +242,21 @@ private:
         //- Bounding box of every cell (the kernel walks test them)
         List<boundBox> cellBb_;
 
-        //- Index of each particle in the order given (in a parallel run:
-        //  in the order gathered, the same on all processors); the
-        //  particles are kept in kernel group order (groupParticles())
+        //- The volume fraction given to the constructor and its point
+        //  values (volPointInterpolation), made once for all the steps
+        const volScalarField* alphaPtr_;
+        scalarField pointAlpha_;
+
+        //- Index of each particle in the order gathered (this processor's,
+        //  then the others'); the particles are kept in kernel group order
+        //  (groupParticles())
         labelList partIndex_;
+
+        //- Parallel runs, in the order gathered: per processor, this
+        //  processor's particles sent to it, and the particles received
+        //  from it
+        labelListList sendMap_;
+        labelListList receiveMap_;
 
         //- Start of each kernel group; the particles after the last one
         //  (in non-hex cells or lost) are in none
@@ -292,7 +306,8 @@ private:
         //- Build nodes (ids, positions, dual volumes) of the active cells
         void buildNodes();
 
-        //- Store the particles (in a parallel run: all processors')
+        //- Store the particles (in a parallel run: and those of the other
+        //  processors in reach)
         void gatherParticles
         (
             const UList<point>& positions,
@@ -302,6 +317,11 @@ private:
             const scalarField& tentSpacing,
             const labelUList& poly
         );
+
+        //- Parallel runs: sum the kernel sums (in the order gathered) of
+        //  every particle over the processors holding it
+        void combineKernelSums(scalarField& sumWV, scalarField& sumTV)
+            const;
 
         //- Sort the particles into kernel groups, and their data into that
         //  order.  The owned particles of one hex cell in one of the r^3
@@ -349,6 +369,11 @@ private:
             DynamicList<label>& found,
             walkScratch& scratch
         ) const;
+
+        //- Point values of a volume fraction: those made by the
+        //  constructor when it is the constructor's field (which must not
+        //  change in between), else interpolated
+        tmp<scalarField> pointValues(const volScalarField& alpha) const;
 
         //- Set the centre nodes of the non-hex cells to cell values
         void setCentres(const scalarField& cellValues, scalarField& f) const;
@@ -515,6 +540,13 @@ public:
             label nLostParticles() const
             {
                 return nLostParticles_;
+            }
+
+            //- Other processors' particles held here (their kernels reach
+            //  this processor)
+            label nCopiedParticles() const
+            {
+                return parts_.size() - label(partOwned_.count());
             }
 
             //- Node id in the block of cell index i (into cells())

@@ -136,7 +136,10 @@ void Foam::liquidSurface::report(Ostream& os) const
         << returnReduce(lat.points().size(), sumOp<label>());
     if (Pstream::parRun())
     {
-        os  << " (those on processor faces counted on each side)";
+        os  << " (those on processor faces counted on each side)" << nl
+            << "    particle copies        : "
+            << returnReduce(lat.nCopiedParticles(), sumOp<label>())
+            << " (sent to the processors their kernels reach)";
     }
     os  << nl
         << "    grid conservation error: " << lat.conservationError() << nl
