@@ -501,6 +501,12 @@ def test_utility_parallel_equals_serial(surface_case):
 
     log = mpirun(["hybridSurface"], case, 2, "log.parallel")
     assert "particles              : 1364" in log
+    # A particle goes only to the processor its kernel reaches: copies are
+    # made of the particles near the cut, not of all 1364
+    copies = [int(c) for c in re.findall(
+        r"particle copies +: (\d+)", log)]
+    print("particle copies per time:", copies)
+    assert copies and 0 < copies[1] < 1364
     for t in ("0", "0.5", "1"):
         mesh = meshio.read(out / t / "hybridSurface.vtu")
         triangles = mesh.cells_dict["triangle"]
