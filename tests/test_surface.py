@@ -7,7 +7,6 @@ through the hybridSurface utility on a case written to disk, read back
 with meshio.  The cubes are made here, in temporary folders.
 """
 
-import base64
 import json
 import os
 import re
@@ -281,48 +280,84 @@ def test_non_hex_cells_fall_back_closed(split_cube, mode):
 # ---------------------------------------------------------------------------
 # The utility
 
-def read_vtp(path):
-    """Points and triangles of a VTK XML PolyData file (inline base64,
-    UInt64 headers, as OpenFOAM's vtk::surfaceWriter writes it)."""
-    root = ET.parse(path).getroot()
-    assert root.get("type") == "PolyData"
+def read_appended(path):
+    """The XML root of a VTK XML file with raw appended data (UInt64 byte
+    counts, as src/liquidSurface/appendedVtkFile writes it) and a function
+    giving the values of one of its DataArray elements.  Checks on the way
+    that the XML before <AppendedData> parses, and that the arrays' offsets
+    tile the appended block exactly, in the order of the XML."""
+    raw = Path(path).read_bytes()
+    begin = raw.index(b"<AppendedData")
+    tag_end = raw.index(b">", begin) + 1
+    end = raw.rindex(b"</AppendedData>")
+    appended = ET.fromstring(raw[begin:tag_end] + b"</AppendedData>")
+    assert appended.get("encoding") == "raw"
+    root = ET.fromstring(raw[:begin] + raw[end + len(b"</AppendedData>"):])
     assert root.get("header_type") == "UInt64"
+    assert root.get("byte_order") == "LittleEndian"
+    underscore = raw.index(b"_", tag_end)
+    assert raw[tag_end:underscore].strip() == b""
+    block = raw[underscore + 1:end]
+
+    offset = 0
+    for element in root.iter("DataArray"):
+        assert element.get("format") == "appended"
+        assert int(element.get("offset")) == offset
+        offset += 8 + int(np.frombuffer(block[offset:offset + 8], "<u8")[0])
+    assert offset <= len(block) and block[offset:].strip() == b""
+
+    def values(element):
+        dtype = {"Float32": "<f4", "Int32": "<i4", "UInt8": "u1"}[
+            element.get("type")]
+        start = int(element.get("offset"))
+        nbytes = int(np.frombuffer(block[start:start + 8], "<u8")[0])
+        data = np.frombuffer(block[start + 8:start + 8 + nbytes], dtype)
+        return data.reshape(-1, int(element.get("NumberOfComponents", 1)))
+
+    return root, values
+
+
+def read_vtp(path):
+    """Time value, points and triangles of the surface's VTK XML PolyData
+    file (raw appended data, UInt64 byte counts)."""
+    root, values = read_appended(path)
+    assert root.get("type") == "PolyData"
+    (time,) = root.findall("PolyData/FieldData/DataArray")
+    assert time.get("Name") == "TimeValue"
+    assert time.get("NumberOfTuples") == "1"
     piece = root.find("PolyData/Piece")
 
-    def array(element, dtype):
-        raw = base64.b64decode(element.text.strip())
-        nbytes = int(np.frombuffer(raw[:8], dtype="<u8")[0])
-        return np.frombuffer(raw[8:8 + nbytes], dtype=dtype)
-
-    points = array(piece.find("Points/DataArray"), "<f4").reshape(-1, 3)
+    points = values(piece.find("Points/DataArray"))
+    assert points.shape[1] == 3
     polys = {
-        a.get("Name"): a for a in piece.findall("Polys/DataArray")
+        a.get("Name"): values(a) for a in piece.findall("Polys/DataArray")
     }
-    conn = array(polys["connectivity"], "<i4")
-    offsets = array(polys["offsets"], "<i4")
+    conn = polys["connectivity"].ravel()
+    offsets = polys["offsets"].ravel()
     assert np.all(np.diff(np.concatenate([[0], offsets])) == 3)
     assert int(piece.get("NumberOfPoints")) == len(points)
     assert int(piece.get("NumberOfPolys")) == len(offsets)
-    return points, conn.reshape(-1, 3)
+    for where, n in (("PointData", len(points)), ("CellData", len(offsets))):
+        (normals,) = piece.findall(f"{where}/DataArray")
+        assert normals.get("Name") == "Normals"
+        assert values(normals).shape == (n, 3)
+    return float(values(time)[0, 0]), points, conn.reshape(-1, 3)
 
 
 def read_vti(path):
     """Origin, spacing, the point values (array indexed [z, y, x]) and the
-    valid-point mask of a VTK XML ImageData file (inline base64)."""
-    root = ET.parse(path).getroot()
+    valid-point mask of a VTK XML ImageData file (raw appended data)."""
+    root, values = read_appended(path)
     assert root.get("type") == "ImageData"
     image = root.find("ImageData")
     extent = [int(v) for v in image.get("WholeExtent").split()]
     origin = np.array([float(v) for v in image.get("Origin").split()])
     spacing = np.array([float(v) for v in image.get("Spacing").split()])
     shape = [extent[5] + 1, extent[3] + 1, extent[1] + 1]
-    arrays = {}
-    for a in image.findall("Piece/PointData/DataArray"):
-        raw = base64.b64decode(a.text.strip())
-        nbytes = int(np.frombuffer(raw[:8], dtype="<u8")[0])
-        dtype = {"Float32": "<f4", "UInt8": "u1"}[a.get("type")]
-        arrays[a.get("Name")] = np.frombuffer(
-            raw[8:8 + nbytes], dtype=dtype).reshape(shape)
+    arrays = {
+        a.get("Name"): values(a).reshape(shape)
+        for a in image.findall("Piece/PointData/DataArray")
+    }
     return origin, spacing, arrays["fraction"], arrays["vtkValidPointMask"]
 
 
@@ -408,7 +443,13 @@ def test_utility_writes_every_time(surface_case):
         assert np.allclose(image, fraction, atol=1e-6)
         assert np.allclose(spacing, 1 / 32)
 
-        points, polys = read_vtp(out / t / "hybridSurface.vtp")
+        # raw appended data: the XML parses, the offsets tile the block
+        for name in ("hybridSurface.vtu", "hybridSurfaceLattice.vtu"):
+            root, _ = read_appended(out / t / name)
+            assert root.get("type") == "UnstructuredGrid"
+
+        time, points, polys = read_vtp(out / t / "hybridSurface.vtp")
+        assert time == float(t)
         assert np.allclose(points, surface.points, atol=1e-6)
         assert np.array_equal(polys, triangles)
 

@@ -13,8 +13,8 @@ License
 
 #include "latticeImage.H"
 #include "cellModel.H"
-#include "foamVtkOutput.H"
-#include "OFstream.H"
+#include "appendedVtkFile.H"
+#include "OStringStream.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -269,12 +269,8 @@ Foam::latticeImage::latticeImage
 
 void Foam::latticeImage::write(const fileName& file) const
 {
-    const label nTotal = values_.size();
-
-    OFstream os(file);
-    autoPtr<vtk::formatter> fmtPtr =
-        vtk::newFormatter(os.stdStream(), vtk::formatType::INLINE_BASE64);
-    vtk::formatter& fmt = fmtPtr();
+    appendedVtkFile vti(file);
+    vtk::formatter& fmt = vti.format();
 
     auto triple = [](const vector& v)
     {
@@ -301,22 +297,13 @@ void Foam::latticeImage::write(const fileName& file) const
 
     fmt.tag(vtk::fileTag::POINT_DATA);
 
-    fmt.beginDataArray<float>("fraction");
-    fmt.writeSize(vtk::sizeofData<float>(nTotal));
-    vtk::writeList(fmt, values_);
-    fmt.flush();
-    fmt.endDataArray();
-
-    fmt.beginDataArray<uint8_t>("vtkValidPointMask");
-    fmt.writeSize(vtk::sizeofData<uint8_t>(nTotal));
-    vtk::writeList(fmt, valid_);
-    fmt.flush();
-    fmt.endDataArray();
+    vti.write<float>("fraction", values_);
+    vti.write<uint8_t>("vtkValidPointMask", valid_);
 
     fmt.endTag(vtk::fileTag::POINT_DATA);
     fmt.endTag(vtk::fileTag::PIECE);
     fmt.endTag("ImageData");
-    fmt.endVTKFile();
+    vti.close();
 }
 
 

@@ -15,7 +15,7 @@ License
 #include "EdgeMap.H"
 #include "Map.H"
 #include "DynamicField.H"
-#include "foamVtkSurfaceWriter.H"
+#include "appendedVtkFile.H"
 #include "vtuPiece.H"
 #include "OFstream.H"
 #include "mergePoints.H"
@@ -694,25 +694,57 @@ void Foam::latticeIsoSurface::write
     const instant& inst
 ) const
 {
-    vtk::surfaceWriter writer
+    // PolyData as vtk::surfaceWriter writes it, with raw appended data
+    // (see appendedVtkFile: v1912's writer has inline base64 only)
+    labelList connectivity(3*faces_.size());
+    labelList offsets(faces_.size());
+    forAll(faces_, facei)
+    {
+        for (label i = 0; i < 3; ++i)
+        {
+            connectivity[3*facei + i] = faces_[facei][i];
+        }
+        offsets[facei] = 3*(facei + 1);
+    }
+
+    appendedVtkFile vtp(file);
+    vtk::formatter& fmt = vtp.format();
+
+    fmt.xmlHeader()
+        .xmlComment("time='" + inst.name() + "'")
+        .beginVTKFile<vtk::fileTag::POLY_DATA>();
+
+    fmt.beginFieldData();
+    vtp.write<float, 1, 1>("TimeValue", scalarList(1, inst.value()));
+    fmt.endFieldData();
+
+    fmt.tag
     (
-        points_,
-        faces_,
-        vtk::formatType::INLINE_BASE64,
-        file,
-        false
+        vtk::fileTag::PIECE,
+        vtk::fileAttr::NUMBER_OF_POINTS, points_.size(),
+        vtk::fileAttr::NUMBER_OF_POLYS, faces_.size()
     );
-    writer.setTime(inst);
-    writer.writeTimeValue();
-    writer.writeGeometry();
 
-    writer.beginCellData(1);
-    writer.write("Normals", faceNormals_);
+    fmt.tag(vtk::fileTag::POINTS);
+    vtp.write<float, 3>(vtk::dataArrayAttr::POINTS, points_);
+    fmt.endTag(vtk::fileTag::POINTS);
 
-    writer.beginPointData(1);
-    writer.write("Normals", pointNormals_);
+    fmt.tag(vtk::fileTag::POLYS);
+    vtp.write<label>(vtk::dataArrayAttr::CONNECTIVITY, connectivity);
+    vtp.write<label>(vtk::dataArrayAttr::OFFSETS, offsets);
+    fmt.endTag(vtk::fileTag::POLYS);
 
-    writer.close();
+    fmt.beginCellData();
+    vtp.write<float, 3>("Normals", faceNormals_);
+    fmt.endCellData();
+
+    fmt.beginPointData();
+    vtp.write<float, 3>("Normals", pointNormals_);
+    fmt.endPointData();
+
+    fmt.endTag(vtk::fileTag::PIECE);
+    fmt.endTag(vtk::fileTag::POLY_DATA);
+    vtp.close();
 }
 
 

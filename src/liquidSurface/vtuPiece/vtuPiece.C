@@ -24,15 +24,11 @@ Foam::vtuPiece::vtuPiece
     const labelUList& vertices
 )
 :
-    os_(file),
-    format_
-    (
-        vtk::newFormatter(os_.stdStream(), vtk::formatType::INLINE_BASE64)
-    ),
+    file_(file),
     nPoints_(points.size()),
     nCells_(vertices.size()/nVertices)
 {
-    vtk::formatter& fmt = format_();
+    vtk::formatter& fmt = file_.format();
 
     fmt.xmlHeader()
         .beginVTKFile<vtk::fileTag::UNSTRUCTURED_GRID>();
@@ -43,12 +39,8 @@ Foam::vtuPiece::vtuPiece
         vtk::fileAttr::NUMBER_OF_CELLS, nCells_
     );
 
-    fmt.tag(vtk::fileTag::POINTS)
-        .beginDataArray<float, 3>(vtk::dataArrayAttr::POINTS);
-    fmt.writeSize(vtk::sizeofData<float, 3>(nPoints_));
-    vtk::writeList(fmt, points);
-    fmt.flush();
-    fmt.endDataArray();
+    fmt.tag(vtk::fileTag::POINTS);
+    file_.write<float, 3>(vtk::dataArrayAttr::POINTS, points);
     fmt.endTag(vtk::fileTag::POINTS);
 
     labelList offsets(nCells_);
@@ -59,25 +51,9 @@ Foam::vtuPiece::vtuPiece
     const List<uint8_t> types(nCells_, uint8_t(type));
 
     fmt.tag(vtk::fileTag::CELLS);
-
-    fmt.beginDataArray<label>(vtk::dataArrayAttr::CONNECTIVITY);
-    fmt.writeSize(vtk::sizeofData<label>(vertices.size()));
-    vtk::writeList(fmt, vertices);
-    fmt.flush();
-    fmt.endDataArray();
-
-    fmt.beginDataArray<label>(vtk::dataArrayAttr::OFFSETS);
-    fmt.writeSize(vtk::sizeofData<label>(nCells_));
-    vtk::writeList(fmt, offsets);
-    fmt.flush();
-    fmt.endDataArray();
-
-    fmt.beginDataArray<uint8_t>(vtk::dataArrayAttr::TYPES);
-    fmt.writeSize(vtk::sizeofData<uint8_t>(nCells_));
-    vtk::writeList(fmt, types);
-    fmt.flush();
-    fmt.endDataArray();
-
+    file_.write<label>(vtk::dataArrayAttr::CONNECTIVITY, vertices);
+    file_.write<label>(vtk::dataArrayAttr::OFFSETS, offsets);
+    file_.write<uint8_t>(vtk::dataArrayAttr::TYPES, types);
     fmt.endTag(vtk::fileTag::CELLS);
 }
 
@@ -86,56 +62,46 @@ Foam::vtuPiece::vtuPiece
 
 void Foam::vtuPiece::beginPointData()
 {
-    format_().tag(vtk::fileTag::POINT_DATA);
+    file_.format().tag(vtk::fileTag::POINT_DATA);
 }
 
 
 void Foam::vtuPiece::endPointData()
 {
-    format_().endTag(vtk::fileTag::POINT_DATA);
+    file_.format().endTag(vtk::fileTag::POINT_DATA);
 }
 
 
 void Foam::vtuPiece::beginCellData()
 {
-    format_().tag(vtk::fileTag::CELL_DATA);
+    file_.format().tag(vtk::fileTag::CELL_DATA);
 }
 
 
 void Foam::vtuPiece::endCellData()
 {
-    format_().endTag(vtk::fileTag::CELL_DATA);
+    file_.format().endTag(vtk::fileTag::CELL_DATA);
 }
 
 
 void Foam::vtuPiece::write(const word& name, const UList<scalar>& values)
 {
-    vtk::formatter& fmt = format_();
-    fmt.beginDataArray<float>(name);
-    fmt.writeSize(vtk::sizeofData<float>(values.size()));
-    vtk::writeList(fmt, values);
-    fmt.flush();
-    fmt.endDataArray();
+    file_.write<float>(name, values);
 }
 
 
 void Foam::vtuPiece::write(const word& name, const UList<vector>& values)
 {
-    vtk::formatter& fmt = format_();
-    fmt.beginDataArray<float, 3>(name);
-    fmt.writeSize(vtk::sizeofData<float, 3>(values.size()));
-    vtk::writeList(fmt, values);
-    fmt.flush();
-    fmt.endDataArray();
+    file_.write<float, 3>(name, values);
 }
 
 
 void Foam::vtuPiece::close()
 {
-    vtk::formatter& fmt = format_();
+    vtk::formatter& fmt = file_.format();
     fmt.endTag(vtk::fileTag::PIECE);
     fmt.endTag(vtk::fileTag::UNSTRUCTURED_GRID);
-    fmt.endVTKFile();
+    file_.close();
 }
 
 

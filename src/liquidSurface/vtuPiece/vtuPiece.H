@@ -13,16 +13,17 @@ Class
     Foam::vtuPiece
 
 Description
-    One VTK XML UnstructuredGrid file (.vtu, one piece, inline base64) of
-    points and cells of one VTK cell type, for the readers that have no
+    One VTK XML UnstructuredGrid file (.vtu, one piece, raw appended data)
+    of points and cells of one VTK cell type, for the readers that have no
     PolyData reader (meshio): the surface's triangles and the fine
     lattice's cubes are written through it.
 
     The constructor writes the header, the points and the cells; point and
     cell data follow with beginPointData()/beginCellData(), an array each
     with write(), and the file is closed with close().  Built on
-    OpenFOAM's vtk::formatter (foamVtkOutput), which has no writer for
-    arbitrary cells in v1912.
+    appendedVtkFile (OpenFOAM's vtk::formatter, raw appended data: see
+    there why not inline base64), as OpenFOAM v1912 has no writer for
+    arbitrary cells.
 
 Usage
     \verbatim
@@ -41,8 +42,7 @@ SourceFiles
 #ifndef vtuPiece_H
 #define vtuPiece_H
 
-#include "foamVtkOutput.H"
-#include "OFstream.H"
+#include "appendedVtkFile.H"
 #include "pointField.H"
 #include "scalarField.H"
 
@@ -60,10 +60,7 @@ class vtuPiece
     // Private Data
 
         //- The file
-        OFstream os_;
-
-        //- The VTK XML formatter on it
-        autoPtr<vtk::formatter> format_;
+        appendedVtkFile file_;
 
         //- Number of points and cells
         const label nPoints_;
@@ -101,7 +98,7 @@ public:
         void write(const word& name, const UList<scalar>& values);
         void write(const word& name, const UList<vector>& values);
 
-        //- End the piece and the file
+        //- End the piece and the file (the appended data)
         void close();
 };
 

@@ -1,0 +1,64 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     | built on OpenFOAM v1912
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, distributed under the GNU General
+    Public License version 3 or later, as OpenFOAM is.
+
+\*---------------------------------------------------------------------------*/
+
+#include "appendedVtkFile.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::appendedVtkFile::appendedVtkFile(const fileName& file)
+:
+    os_(file),
+    data_(std::ios_base::in | std::ios_base::out | std::ios_base::binary),
+    xml_
+    (
+        vtk::newFormatter(os_.stdStream(), vtk::formatType::APPEND_BINARY)
+    ),
+    raw_(vtk::newFormatter(data_, vtk::formatType::APPEND_BINARY)),
+    offset_(0)
+{
+    if (!os_.good())
+    {
+        FatalErrorInFunction
+            << "Cannot open " << file << " for writing"
+            << exit(FatalError);
+    }
+    xml_().quoting(vtk::formatter::DOUBLE_QUOTE);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::appendedVtkFile::close()
+{
+    vtk::formatter& fmt = xml_();
+    std::ostream& os = os_.stdStream();
+
+    fmt.beginAppendedData();
+    if (offset_ > 0)
+    {
+        os << data_.rdbuf();
+    }
+    fmt.endAppendedData();
+    fmt.endVTKFile();
+    os.flush();
+
+    if (!os.good())
+    {
+        FatalErrorInFunction
+            << "Writing " << os_.name() << " failed"
+            << exit(FatalError);
+    }
+}
+
+
+// ************************************************************************* //
