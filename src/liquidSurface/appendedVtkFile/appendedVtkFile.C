@@ -23,7 +23,7 @@ Foam::appendedVtkFile::appendedVtkFile(const fileName& file)
     (
         vtk::newFormatter(os_.stdStream(), vtk::formatType::APPEND_BINARY)
     ),
-    raw_(vtk::newFormatter(data_, vtk::formatType::APPEND_BINARY)),
+    raw_(data_),
     offset_(0)
 {
     if (!os_.good())
@@ -32,7 +32,29 @@ Foam::appendedVtkFile::appendedVtkFile(const fileName& file)
             << "Cannot open " << file << " for writing"
             << exit(FatalError);
     }
-    xml_().quoting(vtk::formatter::DOUBLE_QUOTE);
+    xml_->quoting(vtk::formatter::DOUBLE_QUOTE);
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::appendedVtkFile::append(const UList<label>& values)
+{
+    raw_.write
+    (
+        reinterpret_cast<const char*>(values.cdata()),
+        values.size()*sizeof(label)
+    );
+}
+
+
+void Foam::appendedVtkFile::append(const UList<uint8_t>& values)
+{
+    raw_.write
+    (
+        reinterpret_cast<const char*>(values.cdata()),
+        values.size()*sizeof(uint8_t)
+    );
 }
 
 
@@ -40,7 +62,7 @@ Foam::appendedVtkFile::appendedVtkFile(const fileName& file)
 
 void Foam::appendedVtkFile::close()
 {
-    vtk::formatter& fmt = xml_();
+    vtk::formatter& fmt = *xml_;
     std::ostream& os = os_.stdStream();
 
     fmt.beginAppendedData();

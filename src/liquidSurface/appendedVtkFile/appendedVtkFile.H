@@ -32,8 +32,12 @@ Description
     The caller writes the XML (header, VTKFile, the content's tags) with
     format(), each data array with write<Type, nComp, nTuple>(), which
     writes an empty DataArray element (format "appended", its offset) and
-    buffers the values converted to Type, ends all its tags but VTKFile,
-    then calls close().  Attributes are double-quoted, as readers that
+    buffers the values, ends all its tags but VTKFile, then calls close().
+    The values go to the buffer in blocks (the formatter's write of n
+    bytes, made public here; doubles converted to float a block at a time,
+    clamped to the float range as the formatter does), not one value at a
+    time through the virtual write(float): that alone cost about 30
+    instructions a byte.  Attributes are double-quoted, as readers that
     cut the XML out of the file before the binary data (meshio) expect;
     the DataArray format is "appended", as the VTK file format names it
     (the formatter's own beginDataArray() writes "append").
@@ -61,6 +65,7 @@ SourceFiles
 #define appendedVtkFile_H
 
 #include "foamVtkOutput.H"
+#include "foamVtkAppendRawFormatter.H"
 #include "OFstream.H"
 #include <sstream>
 
@@ -75,6 +80,24 @@ namespace Foam
 
 class appendedVtkFile
 {
+    // Private Classes
+
+        //- The raw appended formatter, its write of n bytes made public
+        class rawFormatter
+        :
+            public vtk::appendRawFormatter
+        {
+        public:
+
+            explicit rawFormatter(std::ostream& os)
+            :
+                vtk::appendRawFormatter(os)
+            {}
+
+            using vtk::appendRawFormatter::write;
+        };
+
+
     // Private Data
 
         //- The file
@@ -87,13 +110,21 @@ class appendedVtkFile
         autoPtr<vtk::formatter> xml_;
 
         //- The raw data into data_
-        autoPtr<vtk::formatter> raw_;
+        rawFormatter raw_;
 
         //- Bytes buffered so far: the offset of the next array
         uint64_t offset_;
 
 
     // Private Member Functions
+
+        //- Buffer values whose components are doubles, as floats
+        template<class Value>
+        void append(const UList<Value>& values);
+
+        //- Buffer labels and bytes as they are
+        void append(const UList<label>& values);
+        void append(const UList<uint8_t>& values);
 
         //- No copy construct
         appendedVtkFile(const appendedVtkFile&) = delete;
@@ -115,12 +146,13 @@ public:
         //- The XML formatter on the file
         vtk::formatter& format()
         {
-            return xml_();
+            return *xml_;
         }
 
-        //- One data array: an empty DataArray element of type Type
-        //  (float, label or uint8_t), nComp components, NumberOfTuples
-        //  if nTuple > 0, and the values (converted to Type) buffered
+        //- One data array: an empty DataArray element of type Type,
+        //  nComp components, NumberOfTuples if nTuple > 0, and the values
+        //  buffered.  Type is float for values of doubles (scalar, vector:
+        //  nComp 1, 3), label for labels and uint8_t for bytes
         template<class Type, direction nComp = 1, int nTuple = 0, class Value>
         void write(const word& name, const UList<Value>& values);
 

@@ -12,6 +12,35 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "foamVtkPTraits.H"
+#include <limits>
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class Value>
+void Foam::appendedVtkFile::append(const UList<Value>& values)
+{
+    constexpr float big = std::numeric_limits<float>::max();
+    constexpr float low = std::numeric_limits<float>::lowest();
+    constexpr label blockSize = 4096;
+
+    float block[blockSize];
+    label n = 0;
+    for (const Value& v : values)
+    {
+        for (direction d = 0; d < pTraits<Value>::nComponents; ++d)
+        {
+            const double x = component(v, d);
+            block[n++] = (x >= big ? big : x <= low ? low : float(x));
+            if (n == blockSize)
+            {
+                raw_.write(reinterpret_cast<const char*>(block), sizeof(block));
+                n = 0;
+            }
+        }
+    }
+    raw_.write(reinterpret_cast<const char*>(block), n*sizeof(float));
+}
+
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -24,7 +53,7 @@ void Foam::appendedVtkFile::write
 {
     const uint64_t nBytes = vtk::sizeofData<Type, nComp>(values.size());
 
-    vtk::formatter& fmt = xml_();
+    vtk::formatter& fmt = *xml_;
     fmt.openTag(vtk::fileTag::DATA_ARRAY);
     fmt.xmlAttr("type", vtkPTraits<Type>::typeName);
     fmt.xmlAttr("Name", name);
@@ -40,8 +69,8 @@ void Foam::appendedVtkFile::write
     fmt.xmlAttr("offset", offset_);
     fmt.closeTag(true);
 
-    raw_().writeSize(nBytes);
-    vtk::writeList(raw_(), values);
+    raw_.writeSize(nBytes);
+    append(values);
     offset_ += sizeof(uint64_t) + nBytes;
 
     // The values must have nComp components of sizeof(Type) bytes on disk
