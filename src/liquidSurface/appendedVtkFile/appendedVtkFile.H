@@ -22,12 +22,13 @@ Description
     vtk::surfaceWriter) forces the append mode off ("We do not currently
     support append mode at all"), leaving inline base64, and its base64
     layer encodes a byte at a time, about 100 instructions a byte: on the
-    sphereSplash scene the output cost more than the surface itself.  The
-    formatter layer does have raw appended data
-    (vtk::appendRawFormatter), used here twice: one formatter on the file
-    for the XML, one on a memory buffer for the data of each array, the
-    buffer copied after the XML by close().  The offset of an array is
-    the bytes of the arrays before it, each with its 8-byte count.
+    sphereSplash scene (120e3 triangles) the .vtp and .vtu took 1.0e9 of
+    the 2.5e9 instructions of a surface.  The formatter layer does have
+    raw appended data (vtk::appendRawFormatter), used here twice: one
+    formatter on the file for the XML, one on a memory buffer for the data
+    of each array, the buffer copied after the XML by close().  The offset
+    of an array is the bytes of the arrays before it, each with its 8-byte
+    count.
 
     The caller writes the XML (header, VTKFile, the content's tags) with
     format(), each data array with write<Type, nComp, nTuple>(), which
@@ -36,7 +37,7 @@ Description
     The values go to the buffer in blocks (the formatter's write of n
     bytes, made public here; doubles converted to float a block at a time,
     clamped to the float range as the formatter does), not one value at a
-    time through the virtual write(float): that alone cost about 30
+    time through the virtual write(float): that alone cost about 35
     instructions a byte.  Attributes are double-quoted, as readers that
     cut the XML out of the file before the binary data (meshio) expect;
     the DataArray format is "appended", as the VTK file format names it
