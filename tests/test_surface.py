@@ -563,6 +563,21 @@ def test_utility_parallel_equals_serial(surface_case):
     series = json.loads((out / "hybridSurface.vtp.series").read_text())
     assert [f["time"] for f in series["files"]] == [0, 0.5, 1]
 
+    # The lattice, per processor, gathered by multiblock files
+    (case / "system/hybridSurfaceDict").write_text(
+        FOAM_HEADER.format("hybridSurfaceDict")
+        + "refinement 2;\nwriteLattice true;\nwriteImage true;\n")
+    mpirun(["hybridSurface", "-time", "0.5"], case, 2, "log.lattice")
+    for vtm, ext in (("hybridSurfaceLattice.vtm", "vtu"),
+                     ("hybridSurfaceLatticeImage.vtm", "vti")):
+        root = ET.parse(out / "0.5" / vtm).getroot()
+        assert root.get("type") == "vtkMultiBlockDataSet"
+        files = [d.get("file") for d in root.iter("DataSet")]
+        assert files == [f"hybridSurfaceLattice_{p}.{ext}" for p in (0, 1)]
+        for f in files:
+            assert (out / "0.5" / f).stat().st_size > 0
+    assert meshio.read(out / "0.5" / "hybridSurfaceLattice_1.vtu").points.size
+
 
 def test_utility_no_time_directories(tmp_path):
     """A case with a mesh but no time directories fails with a message."""

@@ -17,6 +17,7 @@ License
 #include "IOField.H"
 #include "OFstream.H"
 #include "instant.H"
+#include "foamVtmWriter.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -250,6 +251,7 @@ Foam::fileName Foam::liquidSurface::write
         );
     }
 
+    bool wroteImage = false;
     if (writeImage_)
     {
         const latticeImage image
@@ -262,6 +264,7 @@ Foam::fileName Foam::liquidSurface::write
         }
         else
         {
+            wroteImage = true;
             image.write
             (
                 dir/t.name()/"hybridSurfaceLattice" + suffix + ".vti"
@@ -279,7 +282,65 @@ Foam::fileName Foam::liquidSurface::write
         }
     }
 
+    if (Pstream::parRun() && (writeLattice || writeImage_))
+    {
+        writeLatticeBlocks(dir/t.name(), t, writeLattice, wroteImage);
+    }
+
     return vtp;
+}
+
+
+void Foam::liquidSurface::writeLatticeBlocks
+(
+    const fileName& timeDir,
+    const instant& t,
+    const bool lattice,
+    const bool image
+) const
+{
+    // The processors' pieces of the lattice, one block each, in a
+    // multiblock file (.vtm) that ParaView opens as one dataset
+    boolList wroteImage(Pstream::nProcs(), false);
+    wroteImage[Pstream::myProcNo()] = image;
+    Pstream::gatherList(wroteImage);
+
+    if (!Pstream::master())
+    {
+        return;
+    }
+    const word name("hybridSurfaceLattice");
+    if (lattice)
+    {
+        vtk::vtmWriter vtm(false);
+        vtm.setTime(t.value());
+        forAll(wroteImage, proci)
+        {
+            vtm.append_vtu
+            (
+                "processor" + Foam::name(proci),
+                name + "_" + Foam::name(proci) + ".vtu"
+            );
+        }
+        vtm.write(timeDir/name + ".vtm");
+    }
+    if (wroteImage.found(true))
+    {
+        vtk::vtmWriter vtm(false);
+        vtm.setTime(t.value());
+        forAll(wroteImage, proci)
+        {
+            if (wroteImage[proci])
+            {
+                vtm.append
+                (
+                    "processor" + Foam::name(proci),
+                    name + "_" + Foam::name(proci) + ".vti"
+                );
+            }
+        }
+        vtm.write(timeDir/name + "Image.vtm");
+    }
 }
 
 

@@ -198,13 +198,25 @@ public:
         //- Write the surface of the last update to
         //  <dir>/<time>/hybridSurface.{vtp,vtu} (and the lattice as
         //  hybridSurfaceLattice.vtu; with writeImage as
-        //  hybridSurfaceLattice.vti), and the series files of dir;
-        //  returns the .vtp written
+        //  hybridSurfaceLattice.vti; in a parallel run one piece per
+        //  processor, hybridSurfaceLattice_<proc>.{vtu,vti}, gathered by
+        //  hybridSurfaceLattice.vtm and hybridSurfaceLatticeImage.vtm),
+        //  and the series files of dir; returns the .vtp written
         fileName write
         (
             const fileName& dir,
             const instant& t,
             const bool writeLattice
+        ) const;
+
+        //- Parallel runs: the multiblock files (.vtm) of the processors'
+        //  lattice pieces in timeDir, written by the master
+        void writeLatticeBlocks
+        (
+            const fileName& timeDir,
+            const instant& t,
+            const bool lattice,
+            const bool image
         ) const;
 
         //- Write <dir>/hybridSurface.<ext>.series listing every time
