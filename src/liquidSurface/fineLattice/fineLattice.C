@@ -1339,6 +1339,73 @@ void Foam::fineLattice::splat()
 }
 
 
+void Foam::fineLattice::sampleCell
+(
+    const label ci,
+    const scalarField& f,
+    const label ns,
+    scalarField& values,
+    scalarField& alongX,
+    scalarField& alongXY
+) const
+{
+    // The sub-cell and the weight of every sample coordinate (the same in
+    // each direction), then interpolated direction by direction
+    const label n1 = r_ + 1;
+    labelList sub(ns);
+    scalarField w(ns);
+    forAll(sub, i)
+    {
+        const scalar x = (i + 0.5)/ns;
+        sub[i] = min(label(x*r_), r_ - 1);
+        w[i] = x*r_ - sub[i];
+    }
+    const labelList& ids = cellNodes_[ci];
+
+    alongX.setSize(ns*n1*n1);
+    for (label c = 0; c < n1; ++c)
+    {
+        for (label b = 0; b < n1; ++b)
+        {
+            const label line = n1*(b + n1*c);
+            for (label i = 0; i < ns; ++i)
+            {
+                alongX[(b + n1*c)*ns + i] =
+                    (1 - w[i])*f[ids[sub[i] + line]]
+                  + w[i]*f[ids[sub[i] + 1 + line]];
+            }
+        }
+    }
+
+    alongXY.setSize(ns*ns*n1);
+    for (label c = 0; c < n1; ++c)
+    {
+        for (label j = 0; j < ns; ++j)
+        {
+            const scalar* lo = &alongX[(sub[j] + n1*c)*ns];
+            const scalar* hi = &alongX[(sub[j] + 1 + n1*c)*ns];
+            scalar* out = &alongXY[(c*ns + j)*ns];
+            for (label i = 0; i < ns; ++i)
+            {
+                out[i] = (1 - w[j])*lo[i] + w[j]*hi[i];
+            }
+        }
+    }
+
+    values.setSize(ns*ns*ns);
+    for (label k = 0; k < ns; ++k)
+    {
+        const scalar* lo = &alongXY[sub[k]*ns*ns];
+        const scalar* hi = &alongXY[(sub[k] + 1)*ns*ns];
+        scalar* out = &values[k*ns*ns];
+        for (label ij = 0; ij < ns*ns; ++ij)
+        {
+            out[ij] = (1 - w[k])*lo[ij] + w[k]*hi[ij];
+        }
+    }
+}
+
+
 Foam::scalar Foam::fineLattice::sample
 (
     const label ci,
@@ -1552,27 +1619,14 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
     // corner points), in ascending order with their prefix sums
     List<scalarField> cellSamples(cells_.size());
     List<scalarField> cellPrefix(cells_.size());
+    scalarField alongX;
+    scalarField alongXY;
     auto samplesOf = [&](const label cj) -> const scalarField&
     {
         scalarField& s = cellSamples[cj];
         if (s.empty())
         {
-            s.setSize(ns3);
-            label si = 0;
-            for (label k = 0; k < ns; ++k)
-            {
-                for (label j = 0; j < ns; ++j)
-                {
-                    for (label i = 0; i < ns; ++i)
-                    {
-                        s[si++] = sample
-                        (
-                            cj, f,
-                            (i + 0.5)/ns, (j + 0.5)/ns, (k + 0.5)/ns
-                        );
-                    }
-                }
-            }
+            sampleCell(cj, f, ns, s, alongX, alongXY);
             std::sort(s.begin(), s.end());
             scalarField& p = cellPrefix[cj];
             p.setSize(ns3 + 1);
@@ -1627,6 +1681,9 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
 
     scalarField shift(nPoints, Zero);
     bitSet done(nPoints);
+    DynamicList<label> idx0;
+    DynamicList<label> idx1;
+    DynamicList<label> idxMid;
 
     bitSet coupled(nPoints);
     if (Pstream::parRun())
@@ -1712,12 +1769,19 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
                 continue;
             }
 
+            // The volume above a level is piecewise linear in the level,
+            // with breaks at the samples +- eps/2: bisection until no
+            // sample lies between the bounds (the breaks' indices agree),
+            // then the linear piece's root
             const scalar eps = max(fMax - fMin, SMALL)/(2*ns);
-            auto aboveSorted = [&](const scalar t)
+            const label nAround = around.size();
+            auto aboveSorted = [&](const scalar t, DynamicList<label>& idx)
             {
+                idx.setSize(2*nAround);
                 scalar a = 0;
-                for (const label celli : around)
+                forAll(around, aroundi)
                 {
+                    const label celli = around[aroundi];
                     const label cj = refinedIndex[celli];
                     const scalarField& cs = cellSamples[cj];
                     const scalarField& cp = cellPrefix[cj];
@@ -1729,6 +1793,8 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
                     (
                         cs.begin() + ia, cs.end(), t + 0.5*eps
                     ) - cs.begin();
+                    idx[2*aroundi] = ia;
+                    idx[2*aroundi + 1] = ib;
                     a += V[celli]/ns3*
                     (
                         ns3 - ib
@@ -1740,19 +1806,43 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
             };
             scalar t0 = fMin - eps;
             scalar t1 = fMax + eps;
+            scalar a0 = aboveSorted(t0, idx0);
+            scalar a1 = aboveSorted(t1, idx1);
+            scalar theta = 0.5*(t0 + t1);
             for (label iter = 0; iter < 40; ++iter)
             {
+                if (idx0 == idx1)
+                {
+                    // (a flat piece, with no sample in reach: the end the
+                    // bisection would reach)
+                    if (a0 > a1)
+                    {
+                        theta =
+                            t0 + (a0 - target)/(a0 - a1)*(t1 - t0);
+                        theta = min(max(theta, t0), t1);
+                    }
+                    else
+                    {
+                        theta = a0 > target ? t1 : t0;
+                    }
+                    break;
+                }
                 const scalar t = 0.5*(t0 + t1);
-                if (aboveSorted(t) > target)
+                const scalar a = aboveSorted(t, idxMid);
+                if (a > target)
                 {
                     t0 = t;
+                    a0 = a;
+                    idx0.transfer(idxMid);
                 }
                 else
                 {
                     t1 = t;
+                    a1 = a;
+                    idx1.transfer(idxMid);
                 }
+                theta = 0.5*(t0 + t1);
             }
-            const scalar theta = 0.5*(t0 + t1);
 
             shift[pointi] = min(max(0.5 - theta, -1), 1);
         }

@@ -561,6 +561,20 @@ public:
                 return cellNodes_[i][a + (r_ + 1)*(b + (r_ + 1)*c)];
             }
 
+            //- The ns^3 trilinear samples of a node field at the centres
+            //  of an ns^3 division of refined cell ci (i fastest), as
+            //  sample() gives them, interpolated direction by direction
+            //  (alongX, alongXY: scratch)
+            void sampleCell
+            (
+                const label ci,
+                const scalarField& f,
+                const label ns,
+                scalarField& values,
+                scalarField& alongX,
+                scalarField& alongXY
+            ) const;
+
             //- Trilinear sample of a node field at local coordinates
             //  (each in [0, 1]) of the refined cell ci
             scalar sample

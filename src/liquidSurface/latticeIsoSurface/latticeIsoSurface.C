@@ -52,7 +52,7 @@ namespace Foam
         EdgeMap<label> cuts_;
         Map<label> vertexPoints_;
         DynamicField<point> points_;
-        DynamicList<face> faces_;
+        DynamicList<triFace> faces_;
 
         label cut(const tetVertex& in, const tetVertex& out)
         {
@@ -91,7 +91,7 @@ namespace Foam
             {
                 std::swap(b, c);
             }
-            faces_.append(face{a, b, c});
+            faces_.append(triFace(a, b, c));
         }
 
     public:
@@ -198,7 +198,7 @@ namespace Foam
             }
         }
 
-        void transfer(pointField& pts, faceList& fcs)
+        void transfer(pointField& pts, triFaceList& fcs)
         {
             pts.transfer(points_);
             fcs.transfer(faces_);
@@ -339,7 +339,7 @@ Foam::latticeIsoSurface::latticeIsoSurface
     pointNormals_ = Zero;
     forAll(faces_, facei)
     {
-        const face& tri = faces_[facei];
+        const triFace& tri = faces_[facei];
         const vector a = 0.5*tri.areaNormal(points_);
         faceNormals_[facei] = a/max(mag(a), VSMALL);
         for (const label pointi : tri)
@@ -356,7 +356,7 @@ void Foam::latticeIsoSurface::gatherMerge(const scalar length)
     const label nProcs = Pstream::nProcs();
     const label me = Pstream::myProcNo();
     List<pointField> allPoints(nProcs);
-    List<faceList> allFaces(nProcs);
+    List<triFaceList> allFaces(nProcs);
     allPoints[me].transfer(points_);
     allFaces[me].transfer(faces_);
     Pstream::gatherList(allPoints);
@@ -377,7 +377,7 @@ void Foam::latticeIsoSurface::gatherMerge(const scalar length)
         nFaces += allFaces[proci].size();
     }
     pointField pts(nPoints);
-    faceList fcs(nFaces);
+    triFaceList fcs(nFaces);
     nPoints = 0;
     nFaces = 0;
     forAll(allPoints, proci)
@@ -386,9 +386,9 @@ void Foam::latticeIsoSurface::gatherMerge(const scalar length)
         {
             pts[nPoints++] = p;
         }
-        for (const face& f : allFaces[proci])
+        for (const triFace& f : allFaces[proci])
         {
-            face& g = fcs[nFaces++];
+            triFace& g = fcs[nFaces++];
             g = f;
             for (label& pointi : g)
             {
@@ -407,8 +407,8 @@ void Foam::latticeIsoSurface::gatherMerge(const scalar length)
     {
         points_[pointMap[pointi]] = pts[pointi];
     }
-    DynamicList<face> kept(fcs.size());
-    for (face& f : fcs)
+    DynamicList<triFace> kept(fcs.size());
+    for (triFace& f : fcs)
     {
         inplaceRenumber(pointMap, f);
         if (f[0] != f[1] && f[1] != f[2] && f[2] != f[0])
@@ -641,7 +641,7 @@ void Foam::latticeIsoSurface::closeBoundary
 Foam::scalar Foam::latticeIsoSurface::volume() const
 {
     scalar v = 0;
-    for (const face& tri : faces_)
+    for (const triFace& tri : faces_)
     {
         v += points_[tri[0]] & (points_[tri[1]] ^ points_[tri[2]]);
     }
@@ -652,7 +652,7 @@ Foam::scalar Foam::latticeIsoSurface::volume() const
 Foam::scalar Foam::latticeIsoSurface::area() const
 {
     scalar a = 0;
-    for (const face& tri : faces_)
+    for (const triFace& tri : faces_)
     {
         a += tri.mag(points_);
     }
@@ -664,12 +664,12 @@ Foam::label Foam::latticeIsoSurface::nBadEdges() const
 {
     // Per edge: number of uses and the sum of the orientations
     EdgeMap<labelPair> uses(3*faces_.size());
-    for (const face& tri : faces_)
+    for (const triFace& tri : faces_)
     {
         forAll(tri, i)
         {
             const label a = tri[i];
-            const label b = tri.nextLabel(i);
+            const label b = tri[(i + 1) % 3];
             labelPair& u = uses(edge(a, b), labelPair(0, 0));
             ++u.first();
             u.second() += (a < b ? 1 : -1);

@@ -66,7 +66,7 @@ SourceFiles
 #define latticeIsoSurface_H
 
 #include "fineLattice.H"
-#include "faceList.H"
+#include "triFaceList.H"
 #include "instant.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -88,7 +88,7 @@ class latticeIsoSurface
         pointField points_;
 
         //- Triangles, oriented with the normal out of the liquid
-        faceList faces_;
+        triFaceList faces_;
 
         //- Unit face normals
         vectorField faceNormals_;
@@ -138,7 +138,7 @@ public:
             return points_;
         }
 
-        const faceList& faces() const
+        const triFaceList& faces() const
         {
             return faces_;
         }

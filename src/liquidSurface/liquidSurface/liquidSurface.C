@@ -18,6 +18,7 @@ License
 #include "OFstream.H"
 #include "instant.H"
 #include "foamVtmWriter.H"
+#include "cpuTimeCxx.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -40,7 +41,9 @@ Foam::liquidSurface::liquidSurface
     lattice_(),
     surface_(),
     fraction_(),
-    cellFraction_()
+    cellFraction_(),
+    stepTimes_(Zero),
+    writeTime_(0)
 {
     if (refinement_ < 1)
     {
@@ -80,6 +83,7 @@ void Foam::liquidSurface::update
     const scalarField& particleVolumes
 )
 {
+    cpuTimeCxx timer;
     labelList cells(particleCells);
     forAll(cells, parti)
     {
@@ -103,11 +107,15 @@ void Foam::liquidSurface::update
             min(1e-6, 0.1*min(isoValue_, 1 - isoValue_))
         )
     );
+    stepTimes_[0] = timer.cpuTimeIncrement();
     lattice_->interpolate(alpha);
+    stepTimes_[1] = timer.cpuTimeIncrement();
     lattice_->splat();
+    stepTimes_[2] = timer.cpuTimeIncrement();
 
     fraction_ = lattice_->fraction(alpha, matchVolume_);
     cellFraction_ = alpha.primitiveField();
+    stepTimes_[3] = timer.cpuTimeIncrement();
     surface_.reset
     (
         new latticeIsoSurface
@@ -118,6 +126,7 @@ void Foam::liquidSurface::update
             closeBoundary_ ? &alpha.primitiveField() : nullptr
         )
     );
+    stepTimes_[4] = timer.cpuTimeIncrement();
 }
 
 
@@ -229,6 +238,7 @@ Foam::fileName Foam::liquidSurface::write
 {
     // The surface (merged on the master in a parallel run) from the
     // master; the lattice files per processor, suffixed by its number
+    cpuTimeCxx timer;
     const fileName vtp = dir/t.name()/"hybridSurface.vtp";
     const word suffix =
         Pstream::parRun() ? "_" + Foam::name(Pstream::myProcNo()) : "";
@@ -286,6 +296,18 @@ Foam::fileName Foam::liquidSurface::write
     {
         writeLatticeBlocks(dir/t.name(), t, writeLattice, wroteImage);
     }
+    writeTime_ = timer.cpuTimeIncrement();
+    Info<< "    CPU time [s]           : lattice " << stepTimes_[0]
+        << ", interpolation " << stepTimes_[1]
+        << ", splat " << stepTimes_[2]
+        << ", combination " << stepTimes_[3]
+        << ", iso-surface " << stepTimes_[4]
+        << ", write " << writeTime_;
+    if (Pstream::parRun())
+    {
+        Info<< " (master)";
+    }
+    Info<< endl;
 
     return vtp;
 }

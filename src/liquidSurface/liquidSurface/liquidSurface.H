@@ -114,6 +114,12 @@ class liquidSurface
         //- The cell volume fraction of the last update
         scalarField cellFraction_;
 
+        //- CPU seconds of the last update's steps: the lattice, step 1
+        //  (interpolation), step 2 (splat), the combination with the
+        //  volume matching, step 3 (iso-surface); and of the last write
+        FixedList<scalar, 5> stepTimes_;
+        mutable scalar writeTime_;
+
 
 public:
 
