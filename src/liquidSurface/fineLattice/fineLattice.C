@@ -1809,26 +1809,73 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
             scalar a0 = aboveSorted(t0, idx0);
             scalar a1 = aboveSorted(t1, idx1);
             scalar theta = 0.5*(t0 + t1);
+
+            // Cells full (or empty) of liquid: the aim is kept a round-off
+            // inside, so the level is the end of the flat stretch next to
+            // the samples (the smallest shift)
+            const scalar tol = 1e-12*a0;
+            if (a0 - a1 <= 2*tol)
+            {
+                shift[pointi] = min(max(0.5 - theta, -1), 1);
+                continue;
+            }
+            target = min(max(target, a1 + tol), a0 - tol);
+
+            // The middle of the flat stretch of levels around a level
+            // with no sample within eps/2 (idx: ia == ib in every cell),
+            // where every level encloses the same volume
+            auto flat = [&](const DynamicList<label>& idx)
+            {
+                for (label i = 0; i < idx.size(); i += 2)
+                {
+                    if (idx[i] != idx[i + 1])
+                    {
+                        return false;
+                    }
+                }
+                return true;
+            };
+            auto flatMiddle = [&](const DynamicList<label>& idx)
+            {
+                scalar lo = fMin - eps;
+                scalar hi = fMax + eps;
+                forAll(around, aroundi)
+                {
+                    const scalarField& cs =
+                        cellSamples[refinedIndex[around[aroundi]]];
+                    const label ia = idx[2*aroundi];
+                    const label ib = idx[2*aroundi + 1];
+                    if (ia > 0)
+                    {
+                        lo = max(lo, cs[ia - 1] + 0.5*eps);
+                    }
+                    if (ib < ns3)
+                    {
+                        hi = min(hi, cs[ib] - 0.5*eps);
+                    }
+                }
+                return 0.5*(lo + hi);
+            };
+
             for (label iter = 0; iter < 40; ++iter)
             {
                 if (idx0 == idx1)
                 {
-                    // (a flat piece, with no sample in reach: the end the
-                    // bisection would reach)
-                    if (a0 > a1)
-                    {
-                        theta =
-                            t0 + (a0 - target)/(a0 - a1)*(t1 - t0);
-                        theta = min(max(theta, t0), t1);
-                    }
-                    else
-                    {
-                        theta = a0 > target ? t1 : t0;
-                    }
+                    // One linear piece: its root
+                    theta = t0 + (a0 - target)/(a0 - a1)*(t1 - t0);
+                    theta = min(max(theta, t0), t1);
                     break;
                 }
                 const scalar t = 0.5*(t0 + t1);
                 const scalar a = aboveSorted(t, idxMid);
+                if (mag(a - target) <= tol && flat(idxMid))
+                {
+                    // The aim met on a flat stretch (samples in layers, as
+                    // for a plane on the cell faces): its middle (round-off
+                    // chose an end before)
+                    theta = flatMiddle(idxMid);
+                    break;
+                }
                 if (a > target)
                 {
                     t0 = t;
@@ -1874,26 +1921,105 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
                 t1[pointi] = cMax[pointi] + eps[pointi];
             }
         }
+        // The volume above a level t of every candidate, summed over the
+        // processors; with the flat-stretch data: samples within eps/2 of
+        // t, and the nearest ramp ends below and above
         scalarField aboveT(nPoints);
-        for (label iter = 0; iter < 40; ++iter)
+        scalarField nRamp(nPoints);
+        scalarField lo(nPoints);
+        scalarField hi(nPoints);
+        auto aboveAll = [&](const scalarField& t)
         {
             aboveT = Zero;
+            nRamp = Zero;
+            lo = -GREAT;
+            hi = GREAT;
             forAll(slotPoints, sloti)
             {
                 const label pointi = slotPoints[sloti];
-                if (candidate.test(pointi))
+                if (!candidate.test(pointi))
                 {
-                    aboveT[pointi] = above
-                    (
-                        slotValues[sloti], slotWeights[sloti],
-                        0.5*(t0[pointi] + t1[pointi]), eps[pointi]
-                    );
+                    continue;
+                }
+                const scalar e = eps[pointi];
+                aboveT[pointi] = above
+                (
+                    slotValues[sloti], slotWeights[sloti], t[pointi], e
+                );
+                for (const scalar v : slotValues[sloti])
+                {
+                    if (v < t[pointi] - 0.5*e)
+                    {
+                        lo[pointi] = max(lo[pointi], v + 0.5*e);
+                    }
+                    else if (v < t[pointi] + 0.5*e)
+                    {
+                        nRamp[pointi] += 1;
+                    }
+                    else
+                    {
+                        hi[pointi] = min(hi[pointi], v - 0.5*e);
+                    }
                 }
             }
             syncTools::syncPointList(mesh_, aboveT, plusEqOp<scalar>(), 0.0);
+            syncTools::syncPointList(mesh_, nRamp, plusEqOp<scalar>(), 0.0);
+            syncTools::syncPointList(mesh_, lo, maxEqOp<scalar>(), -GREAT);
+            syncTools::syncPointList(mesh_, hi, minEqOp<scalar>(), GREAT);
+        };
+
+        // The aim kept a round-off inside the volumes at the bounds, as
+        // on a processor's own points
+        scalarField total(nPoints, Zero);
+        scalarField tol(nPoints, Zero);
+        aboveAll(t0);
+        for (const label pointi : candidate)
+        {
+            total[pointi] = aboveT[pointi];
+        }
+        aboveAll(t1);
+        bitSet settled(nPoints);
+        for (const label pointi : candidate)
+        {
+            tol[pointi] = 1e-12*total[pointi];
+            if (total[pointi] - aboveT[pointi] <= 2*tol[pointi])
+            {
+                settled.set(pointi);
+                continue;
+            }
+            cTarget[pointi] = min
+            (
+                max(cTarget[pointi], aboveT[pointi] + tol[pointi]),
+                total[pointi] - tol[pointi]
+            );
+        }
+
+        scalarField theta(0.5*(t0 + t1));
+        for (label iter = 0; iter < 40; ++iter)
+        {
+            aboveAll(theta);
             for (const label pointi : candidate)
             {
-                const scalar t = 0.5*(t0[pointi] + t1[pointi]);
+                if (settled.test(pointi))
+                {
+                    continue;
+                }
+                const scalar t = theta[pointi];
+                if
+                (
+                    mag(aboveT[pointi] - cTarget[pointi]) <= tol[pointi]
+                 && nRamp[pointi] == 0
+                )
+                {
+                    // The aim met on a flat stretch: its middle
+                    theta[pointi] = 0.5*
+                    (
+                        max(lo[pointi], cMin[pointi] - eps[pointi])
+                      + min(hi[pointi], cMax[pointi] + eps[pointi])
+                    );
+                    settled.set(pointi);
+                    continue;
+                }
                 if (aboveT[pointi] > cTarget[pointi])
                 {
                     t0[pointi] = t;
@@ -1902,12 +2028,12 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
                 {
                     t1[pointi] = t;
                 }
+                theta[pointi] = 0.5*(t0[pointi] + t1[pointi]);
             }
         }
         for (const label pointi : candidate)
         {
-            const scalar theta = 0.5*(t0[pointi] + t1[pointi]);
-            shift[pointi] = min(max(0.5 - theta, -1), 1);
+            shift[pointi] = min(max(0.5 - theta[pointi], -1), 1);
         }
     }
 

@@ -94,8 +94,15 @@ Description
     finds the level theta at which the combined field encloses exactly the
     liquid of those cells (grid plus the particles' tent splat, not the
     wide kernels, whose tails would leave the cells and lower the target;
-    bisection on 6^3 trilinear samples per cell), and the field is shifted
-    by the trilinear offset 0.5 - theta and kept in [0, 1].  The 0.5 level
+    bisection on 6^3 trilinear samples per cell, each cell's samples sorted
+    once, the last linear piece solved exactly), and the field is shifted
+    by the trilinear offset 0.5 - theta and kept in [0, 1].  Where the
+    aim is met on a flat stretch of levels (samples in layers with a gap
+    between them, as for a plane on the cell faces), theta is the
+    stretch's middle; around full (empty) cells the aim is kept a
+    round-off inside, so theta is the stretch's end next to the samples:
+    before, round-off chose the end (the sphere scene's flat water at
+    rest: enclosed volume +0.19 %, now +0.09 %).  The 0.5 level
     then encloses the liquid around every point and stays continuous.
     Points that touch unrefined cells get no offset, so the blocks agree
     with the constant fields of the unrefined cells next to them.
