@@ -1679,6 +1679,18 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
         return a;
     };
 
+    // The range of each refined cell's node values
+    scalarField cellLow(cells_.size(), GREAT);
+    scalarField cellHigh(cells_.size(), -GREAT);
+    forAll(cells_, ci)
+    {
+        for (const label n : cellNodes_[ci])
+        {
+            cellLow[ci] = min(cellLow[ci], f[n]);
+            cellHigh[ci] = max(cellHigh[ci], f[n]);
+        }
+    }
+
     scalarField shift(nPoints, Zero);
     bitSet done(nPoints);
     DynamicList<label> idx0;
@@ -1750,9 +1762,24 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
                 continue;
             }
 
+            // The samples lie within the cells' node values: a point whose
+            // cells' nodes are all on one side of 0.5 needs none
+            const labelList& around = pointCells[pointi];
+            scalar nodeMin = GREAT;
+            scalar nodeMax = -GREAT;
+            for (const label celli : around)
+            {
+                const label cj = refinedIndex[celli];
+                nodeMin = min(nodeMin, cellLow[cj]);
+                nodeMax = max(nodeMax, cellHigh[cj]);
+            }
+            if (nodeMin >= 0.5 || nodeMax <= 0.5)
+            {
+                continue;
+            }
+
             // The cells' sorted samples: the volume above a level is
             // summed cell by cell in O(log ns^3) (the same sum as above())
-            const labelList& around = pointCells[pointi];
             scalar target = 0;
             scalar fMin = GREAT;
             scalar fMax = -GREAT;
