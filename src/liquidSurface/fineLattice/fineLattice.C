@@ -1559,11 +1559,6 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
     tmp<scalarField> tf(new scalarField());
     scalarField& f = tf.ref();
     {
-        const volPointInterpolation& vpi = volPointInterpolation::New(mesh_);
-        const scalarField Ptotal
-        (
-            vpi.interpolate(alphaTotal)().primitiveField()
-        );
         const tmp<scalarField> tPgrid(pointValues(alpha));
         const scalarField& Pgrid = tPgrid();
 
@@ -1588,11 +1583,32 @@ Foam::tmp<Foam::scalarField> Foam::fineLattice::fraction
         }
         syncTools::syncPointList(mesh_, share, maxEqOp<scalar>(), 0.0);
 
+        // (no particles anywhere: all the liquid is the grid's, whose
+        // interpolant step 1 made)
         scalarField gTotal;
+        if
+        (
+            returnReduce
+            (
+                parts_.empty() && gridFraction_.size() == nNodes,
+                andOp<bool>()
+            )
+        )
+        {
+            gTotal = gridFraction_;
+        }
+        else
+        {
+            pointsToNodes
+            (
+                volPointInterpolation::New(mesh_).interpolate(alphaTotal)()
+               .primitiveField(),
+                gTotal
+            );
+            setCentres(alphaTotal.primitiveField(), gTotal);
+        }
         scalarField gShare;
-        pointsToNodes(Ptotal, gTotal);
         pointsToNodes(share, gShare);
-        setCentres(alphaTotal.primitiveField(), gTotal);
         setCentres(cellShare, gShare);
         f.setSize(nNodes);
         forAll(f, n)
