@@ -337,10 +337,11 @@ def read_vtp(path):
     assert np.all(np.diff(np.concatenate([[0], offsets])) == 3)
     assert int(piece.get("NumberOfPoints")) == len(points)
     assert int(piece.get("NumberOfPolys")) == len(offsets)
-    for where, n in (("PointData", len(points)), ("CellData", len(offsets))):
-        (normals,) = piece.findall(f"{where}/DataArray")
-        assert normals.get("Name") == "Normals"
-        assert values(normals).shape == (n, 3)
+    (normals,) = piece.findall("PointData/DataArray")
+    assert normals.get("Name") == "Normals"
+    assert values(normals).shape == (len(points), 3)
+    # (no cell data: face normals follow from the oriented triangles)
+    assert not piece.findall("CellData/DataArray")
     return float(values(time)[0, 0]), points, conn.reshape(-1, 3)
 
 

@@ -734,10 +734,6 @@ void Foam::latticeIsoSurface::write
     vtp.write<label>(vtk::dataArrayAttr::OFFSETS, offsets);
     fmt.endTag(vtk::fileTag::POLYS);
 
-    fmt.beginCellData();
-    vtp.write<float, 3>("Normals", faceNormals_);
-    fmt.endCellData();
-
     fmt.beginPointData();
     vtp.write<float, 3>("Normals", pointNormals_);
     fmt.endPointData();
@@ -763,9 +759,6 @@ void Foam::latticeIsoSurface::writeVtu(const fileName& file) const
     vtu.beginPointData();
     vtu.write("Normals", pointNormals_);
     vtu.endPointData();
-    vtu.beginCellData();
-    vtu.write("Normals", faceNormals_);
-    vtu.endCellData();
     vtu.close();
 }
 

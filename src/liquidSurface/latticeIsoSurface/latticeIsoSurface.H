@@ -163,7 +163,9 @@ public:
         //  orientation (0 for a closed, manifold, oriented surface)
         label nBadEdges() const;
 
-        //- Write as VTK XML PolyData (.vtp), with point and face normals
+        //- Write as VTK XML PolyData (.vtp), with the point normals (not
+        //  the face normals: a third of the bytes, and the oriented
+        //  triangles give them)
         void write(const fileName& file, const instant& inst) const;
 
         //- Write the same triangles as VTK XML UnstructuredGrid (.vtu),
