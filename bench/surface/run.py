@@ -11,7 +11,8 @@
    ./Allrun: 1.5 s, 32 x 32 x 48 cells, a write every 0.1 s) with the
    hybridSurface function object at default settings at every write
    time; hybridInterFoam's "Where the time went" gives the function
-   objects' share.
+   objects' share.  The scene runs three times (--scene-runs): its share
+   varies by run with the machine's I/O and timing.
 
 Writes bench/surface/results.md (a table) and prints it.
 """
@@ -133,6 +134,7 @@ def scene_share(root):
     """sphereSplash's short run, its own Allrun, with the function
     object."""
     case = root / "sphereSplash"
+    root.mkdir(parents=True, exist_ok=True)
     shutil.copytree(PROJECT / "tutorials" / "sphereSplash", case)
     if (case / "0").exists():
         shutil.rmtree(case / "0")
@@ -161,13 +163,16 @@ def main():
                         default=[10000, 100000, 1000000])
     parser.add_argument("--refinement", type=int, default=2)
     parser.add_argument("--no-share", action="store_true")
+    parser.add_argument("--scene-runs", type=int, default=3,
+                        help="sphereSplash runs (the share varies by run)")
     args = parser.parse_args()
 
     with tempfile.TemporaryDirectory() as tmp:
         root = Path(tmp)
         rows = bench_tank(root, args.counts, args.refinement)
         share = None if args.no_share else run_share(root)
-        scene = None if args.no_share else scene_share(root)
+        scenes = [] if args.no_share else [
+            scene_share(root / f"run{i}") for i in range(args.scene_runs)]
 
     lines = [
         f"Surface step for one write time, 32 x 32 x 48 tank (49152 cells),"
@@ -204,14 +209,14 @@ def main():
             f"{share['fo']:.3g} s of {share['total']:.4g} s wall clock "
             f"({share['share']:.3g} %); process CPU {share['cpu']:.4g} s.",
         ]
-    if scene:
+    for i, scene in enumerate(scenes):
         lines += [
             "",
-            f"sphereSplash short run (1.5 s, 49152 cells), function object "
-            f"at default settings, {scene['writes']} surfaces: "
-            f"{scene['fo']:.3g} s of {scene['total']:.4g} s wall clock "
-            f"({scene['share']:.3g} %); solver ExecutionTime "
-            f"{scene['cpu']:.4g} s.",
+            f"sphereSplash short run {i + 1} of {len(scenes)} (1.5 s, 49152 "
+            f"cells), function object at default settings, "
+            f"{scene['writes']} surfaces: {scene['fo']:.3g} s of "
+            f"{scene['total']:.4g} s wall clock ({scene['share']:.3g} %); "
+            f"solver ExecutionTime {scene['cpu']:.4g} s.",
         ]
     text = "\n".join(lines) + "\n"
     (HERE / "results.md").write_text(text)
