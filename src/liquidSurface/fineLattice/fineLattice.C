@@ -1012,11 +1012,6 @@ Foam::fineLattice::fineLattice
     }
 
     localBounds_ = boundBox(mesh_.points(), false);
-    cellBb_.setSize(mesh_.nCells());
-    forAll(cellBb_, celli)
-    {
-        cellBb_[celli] = boundBox(mesh_.points(), cellPoints[celli], false);
-    }
 
     // The particles with their kernel and tent spacings (computed where
     // they are); in a parallel run a processor also gets the other
@@ -1045,6 +1040,18 @@ Foam::fineLattice::fineLattice
             particlePositions, particleCell, particleVolumes, spacing,
             tentSpacing, poly
         );
+    }
+
+    // The cells' bounding boxes, for the particles' walks (none without
+    // particles here)
+    if (parts_.size())
+    {
+        cellBb_.setSize(mesh_.nCells());
+        forAll(cellBb_, celli)
+        {
+            cellBb_[celli] =
+                boundBox(mesh_.points(), cellPoints[celli], false);
+        }
     }
 
     // Cells within reach of a particle kernel: found once per group of
