@@ -299,15 +299,21 @@ void Foam::fineLattice::combineKernelSums
     const label nProcs = Pstream::nProcs();
     const label me = Pstream::myProcNo();
 
-    // The sums over this processor's nodes of the other processors'
-    // particles to their owners, which add them to their own
+    // Send the sums of the particles in sendFrom[proci] to processor
+    // proci, which adds them to (or sets) those in its own receiveInto
+    auto exchange = [&]
+    (
+        const labelListList& sendFrom,
+        const labelListList& receiveInto,
+        const bool add
+    )
     {
         PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
         for (label proci = 0; proci < nProcs; ++proci)
         {
             if (proci != me)
             {
-                const labelList& map = receiveMap_[proci];
+                const labelList& map = sendFrom[proci];
                 UOPstream os(proci, buffers);
                 os  << scalarField(UIndirectList<scalar>(sumWV, map))
                     << scalarField(UIndirectList<scalar>(sumTV, map));
@@ -321,44 +327,21 @@ void Foam::fineLattice::combineKernelSums
                 UIPstream is(proci, buffers);
                 const scalarField wv(is);
                 const scalarField tv(is);
-                const labelList& map = sendMap_[proci];
+                const labelList& map = receiveInto[proci];
                 forAll(map, i)
                 {
-                    sumWV[map[i]] += wv[i];
-                    sumTV[map[i]] += tv[i];
+                    sumWV[map[i]] = (add ? sumWV[map[i]] : 0) + wv[i];
+                    sumTV[map[i]] = (add ? sumTV[map[i]] : 0) + tv[i];
                 }
             }
         }
-    }
+    };
 
-    // The totals back to every processor holding a copy
-    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
-    for (label proci = 0; proci < nProcs; ++proci)
-    {
-        if (proci != me)
-        {
-            const labelList& map = sendMap_[proci];
-            UOPstream os(proci, buffers);
-            os  << scalarField(UIndirectList<scalar>(sumWV, map))
-                << scalarField(UIndirectList<scalar>(sumTV, map));
-        }
-    }
-    buffers.finishedSends();
-    for (label proci = 0; proci < nProcs; ++proci)
-    {
-        if (proci != me)
-        {
-            UIPstream is(proci, buffers);
-            const scalarField wv(is);
-            const scalarField tv(is);
-            const labelList& map = receiveMap_[proci];
-            forAll(map, i)
-            {
-                sumWV[map[i]] = wv[i];
-                sumTV[map[i]] = tv[i];
-            }
-        }
-    }
+    // The sums over this processor's nodes of the other processors'
+    // particles to their owners, which add them to their own; then the
+    // totals back to every processor holding a copy
+    exchange(receiveMap_, sendMap_, true);
+    exchange(sendMap_, receiveMap_, false);
 }
 
 
