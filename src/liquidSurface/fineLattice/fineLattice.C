@@ -244,14 +244,13 @@ void Foam::fineLattice::gatherParticles
         DynamicList<label> send;
         forAll(positions, parti)
         {
-            if (cells[parti] >= 0 && !poly[parti])
+            if
+            (
+                cells[parti] >= 0 && !poly[parti]
+             && supportBox(parti).overlaps(bounds[proci])
+            )
             {
-                const vector H(vector::uniform(kernelSupport*spacing[parti]));
-                const boundBox bb(positions[parti] - H, positions[parti] + H);
-                if (bb.overlaps(bounds[proci]))
-                {
-                    send.append(parti);
-                }
+                send.append(parti);
             }
         }
         sendMap_[proci].transfer(send);

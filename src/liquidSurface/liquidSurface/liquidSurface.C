@@ -317,14 +317,14 @@ void Foam::liquidSurface::writeLatticeBlocks
 (
     const fileName& timeDir,
     const instant& t,
-    const bool lattice,
-    const bool image
+    const bool withLattice,
+    const bool withImage
 ) const
 {
     // The processors' pieces of the lattice, one block each, in a
     // multiblock file (.vtm) that ParaView opens as one dataset
     boolList wroteImage(Pstream::nProcs(), false);
-    wroteImage[Pstream::myProcNo()] = image;
+    wroteImage[Pstream::myProcNo()] = withImage;
     Pstream::gatherList(wroteImage);
 
     if (!Pstream::master())
@@ -332,7 +332,7 @@ void Foam::liquidSurface::writeLatticeBlocks
         return;
     }
     const word name("hybridSurfaceLattice");
-    if (lattice)
+    if (withLattice)
     {
         vtk::vtmWriter vtm(false);
         vtm.setTime(t.value());

@@ -221,8 +221,8 @@ public:
         (
             const fileName& timeDir,
             const instant& t,
-            const bool lattice,
-            const bool image
+            const bool withLattice,
+            const bool withImage
         ) const;
 
         //- Write <dir>/hybridSurface.<ext>.series listing every time
