@@ -102,8 +102,11 @@ def set_field(path, values):
     field.internal_field = values
 
 
-def make_case(root, nx, gamma, spacing=SPACING):
-    """The scene on an nx x 3nx/2 grid, meshed and initialised."""
+def make_case(root, nx, gamma, spacing=SPACING, cloud=None):
+    """The scene on an nx x 3nx/2 grid, meshed and initialised.  With
+    cloud (a sphCloudProperties file) the hybrid runs with that file as it
+    is; without, with the cloud of dropSplash2D at the given gamma, the
+    particle size and h scaled with the cell."""
     ny = 3 * nx // 2
     case = Path(root) / f"splash_{nx}"
     shutil.copytree(BASE_CASE, case)
@@ -123,6 +126,22 @@ def make_case(root, nx, gamma, spacing=SPACING):
         [0, HEIGHT, DEPTH]]
     (case / "system" / "setFieldsDict").unlink()
     dx = WIDTH / nx
+    if cloud is not None:
+        shutil.copy(cloud, case / "constant" / "sphCloudProperties")
+    else:
+        scale_cloud(case, dx, gamma, spacing)
+    subprocess.run(["blockMesh"], cwd=case, check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+    f, ball = fractions(nx, ny)
+    set_field(case / "0" / "alpha.water", f)
+    u = np.zeros((len(f), 3))
+    u[ball, 1] = -SPEED
+    set_field(case / "0" / "U", u)
+    return case
+
+
+def scale_cloud(case, dx, gamma, spacing):
+    """dropSplash2D's cloud at gamma, particle size and h scaled to dx."""
     props = FoamFile(case / "constant" / "sphCloudProperties")
     coeffs = props["subModels"]["underResolvedCellCoeffs"]
     del coeffs["particleSpacing"]
@@ -132,14 +151,6 @@ def make_case(root, nx, gamma, spacing=SPACING):
     props["subModels"]["sphDynamics"]["h"] = H_OVER_SPACING * spacing * dx
     # The speed of sound follows the fastest flow (Mach 0.1)
     props["subModels"]["sphDynamics"]["Uref"] = 2 * SPEED
-    subprocess.run(["blockMesh"], cwd=case, check=True,
-                   stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
-    f, ball = fractions(nx, ny)
-    set_field(case / "0" / "alpha.water", f)
-    u = np.zeros((len(f), 3))
-    u[ball, 1] = -SPEED
-    set_field(case / "0" / "U", u)
-    return case
 
 
 def read_particles(case, t):
@@ -402,6 +413,10 @@ def main():
         "project libraries in ../lib)")
     parser.add_argument("--gamma", type=float, default=0.25,
                         help="the hybrid's seeding threshold")
+    parser.add_argument("--cloud", type=Path, default=None,
+                        help="a sphCloudProperties for the hybrid, used as "
+                        "it is (e.g. etc/caseDicts/sphCloudProperties); "
+                        "default: dropSplash2D's cloud at --gamma")
     parser.add_argument("--summary-only", action="store_true")
     opts = parser.parse_args()
 
@@ -429,7 +444,7 @@ def main():
             print(f"{solver}: build {builds[solver][2]}", flush=True)
         for n, solver in runs:
             with tempfile.TemporaryDirectory(prefix="splashStudy") as tmp:
-                case = make_case(tmp, n, opts.gamma)
+                case = make_case(tmp, n, opts.gamma, cloud=opts.cloud)
                 control = FoamCase(case).control_dict
                 control["application"] = solver
                 control["endTime"] = opts.end_time
@@ -461,7 +476,9 @@ def main():
                     "wall_s": f"{wall:.2f}", "cpu_s": f"{cpu:.2f}",
                     "particles_max": max(counts) if counts else 0,
                     "seeded": seeded, "end_time": opts.end_time,
-                    "gamma": opts.gamma if solver != "interFoam" else "",
+                    "gamma": "" if solver == "interFoam" else (
+                        opts.gamma if opts.cloud is None
+                        else opts.cloud.name),
                     "write_interval": opts.write_interval,
                     "date": datetime.datetime.utcnow().strftime(
                         "%Y-%m-%d %H:%M UTC"),

@@ -69,7 +69,7 @@ Foam::sphCoupling::sphCoupling
     (
         new sphMorrisDynamics
         (
-            subModels.subDict("sphDynamics"),
+            sphDynamicsDict(subModels.subDict("sphDynamics"), g),
             mesh_.nSolutionD(),
             g
         )
@@ -102,6 +102,90 @@ Foam::sphCoupling::sphCoupling
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::dictionary Foam::sphCoupling::sphDynamicsDict
+(
+    const dictionary& given,
+    const vector& g
+) const
+{
+    dictionary dict(given);
+
+    // One density: the liquid's, unless given
+    if (!dict.found("rho0", keyType::LITERAL))
+    {
+        dict.add("rho0", rhoLiquid_);
+    }
+
+    // The smoothing length relative to the particles' spacing
+    const bool hasH = dict.found("h", keyType::LITERAL);
+    const bool hasRatio = dict.found("hOverSpacing", keyType::LITERAL);
+    if (hasH && hasRatio)
+    {
+        FatalIOErrorInFunction(given)
+            << "Give one of the entries 'h' and 'hOverSpacing', not both"
+            << exit(FatalIOError);
+    }
+    if (!hasH)
+    {
+        const scalar ratio =
+            given.getOrDefault<scalar>("hOverSpacing", 1.2);
+        const scalar spacing = seeding_->nominalSpacing();
+        if (!(ratio > 0) || !(spacing > 0))
+        {
+            FatalIOErrorInFunction(given)
+                << "Entry 'h' is not given and cannot be derived: "
+                << "hOverSpacing " << ratio << ", the seeding model's "
+                << "particle spacing " << spacing
+                << exit(FatalIOError);
+        }
+        dict.add("h", ratio*spacing);
+        Info<< "sphDynamics: h = " << ratio*spacing << " m (hOverSpacing "
+            << ratio << " x particle spacing " << spacing << " m)" << nl;
+    }
+    dict.remove("hOverSpacing");
+
+    // The reference speed: the larger of the speed of a fall over the
+    // height of the domain and the largest speed on the boundary (an
+    // inlet's).  Not the cells' speeds: a restart must find the same.
+    if
+    (
+        !dict.found("c", keyType::LITERAL)
+     && !dict.found("Uref", keyType::LITERAL)
+    )
+    {
+        scalar U0 = 0;
+        for (const fvPatchVectorField& Up : U_.boundaryField())
+        {
+            if (!Up.coupled() && Up.size())
+            {
+                U0 = max(U0, max(mag(Up)));
+            }
+        }
+        reduce(U0, maxOp<scalar>());
+        scalar fall = 0;
+        if (mag(g) > 0)
+        {
+            const vector gHat(g/mag(g));
+            const boundBox& bb = mesh_.bounds();
+            fall = Foam::sqrt(2*mag(g)*mag(bb.span() & gHat));
+        }
+        const scalar Uref = max(U0, fall);
+        if (!(Uref > 0))
+        {
+            FatalIOErrorInFunction(given)
+                << "Give 'Uref' or 'c': no gravity and no boundary velocity"
+                << " to derive a reference speed from" << exit(FatalIOError);
+        }
+        dict.add("Uref", Uref);
+        Info<< "sphDynamics: Uref = " << Uref << " m/s (the larger of the "
+            << "fall over the domain " << fall << " and the boundary's "
+            << "largest speed " << U0 << ")" << nl;
+    }
+
+    return dict;
+}
+
 
 void Foam::sphCoupling::setTrackVelocities
 (

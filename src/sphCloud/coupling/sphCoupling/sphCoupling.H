@@ -149,6 +149,17 @@ class sphCoupling
 
     // Private Member Functions
 
+        //- The sphDynamics dictionary with the entries derived when not
+        //  given: rho0 the liquid's, h = hOverSpacing (default 1.2) times
+        //  the seeding model's particle spacing, Uref the larger of
+        //  sqrt(2 |g| L), L the domain's height, and the largest speed on
+        //  the boundary
+        dictionary sphDynamicsDict
+        (
+            const dictionary& given,
+            const vector& g
+        ) const;
+
         //- Advance the particles by SPH over deltaT and track them
         void advanceParticles(const scalar deltaT);
 

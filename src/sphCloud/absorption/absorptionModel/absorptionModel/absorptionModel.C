@@ -338,6 +338,64 @@ void Foam::absorptionModel::applyVolume
 }
 
 
+Foam::boolList Foam::absorptionModel::giveBack
+(
+    sphCloud& cloud,
+    volScalarField& alpha,
+    const scalarField& alpha0,
+    const scalarField& full,
+    const UList<sphParcel*>& going,
+    const labelUList& goingIndex,
+    const bool returnMomentum,
+    scalarField& dVolume,
+    vectorField& dMomentum,
+    label& nPartial,
+    scalar& carriedVolume
+) const
+{
+    labelList cells(going.size());
+    labelList keys(going.size());
+    scalarField v(going.size());
+    vectorField m(going.size());
+    forAll(going, k)
+    {
+        const sphParcel& p = *going[k];
+        cells[k] = p.cell();
+        keys[k] = p.originId();
+        v[k] = p.volume();
+        m[k] = (returnMomentum ? vector(p.rho()*p.U()) : vector(Zero));
+    }
+
+    // Collective (the neighbours across processor boundaries take part)
+    scalarField left;
+    deposit(cells, keys, v, m, full, dVolume, dMomentum, left);
+
+    List<bool> remove(cloud.size(), false);
+    boolList removed(going.size(), false);
+    forAll(going, k)
+    {
+        if (left[k] > 0)
+        {
+            // Not all of it fits: the particle carries the rest
+            going[k]->volume() = left[k];
+            ++nPartial;
+            carriedVolume += left[k];
+        }
+        else
+        {
+            remove[goingIndex[k]] = true;
+            removed[k] = true;
+        }
+    }
+
+    applyVolume(alpha, alpha0, dVolume);
+
+    cloud.removeParticles(remove);
+
+    return removed;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::absorptionModel::absorptionModel

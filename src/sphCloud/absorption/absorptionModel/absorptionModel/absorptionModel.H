@@ -155,6 +155,30 @@ protected:
             const scalarField& dVolume
         ) const;
 
+        //- Give the chosen particles back to the grid together: their
+        //  volume (and, with returnMomentum, their momentum rho*v*U)
+        //  placed by deposit() in cells whose fullness is given by full
+        //  (alpha0, plus the solid fraction of bodies), alpha updated by
+        //  applyVolume(), the particles that fitted whole removed from
+        //  the cloud, the others left with what did not fit.  going holds
+        //  the chosen particles, goingIndex their places in the cloud.
+        //  Returns per chosen particle whether it was removed; nPartial
+        //  and carriedVolume count the others.  Collective.
+        boolList giveBack
+        (
+            sphCloud& cloud,
+            volScalarField& alpha,
+            const scalarField& alpha0,
+            const scalarField& full,
+            const UList<sphParcel*>& going,
+            const labelUList& goingIndex,
+            const bool returnMomentum,
+            scalarField& dVolume,
+            vectorField& dMomentum,
+            label& nPartial,
+            scalar& carriedVolume
+        ) const;
+
 
 public:
 

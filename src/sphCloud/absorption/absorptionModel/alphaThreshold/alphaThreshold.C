@@ -173,16 +173,11 @@ Foam::label Foam::absorptionModels::alphaThreshold::absorb
     // Relative slack of the time tests: n steps of T/n reach T
     const scalar tol = 1 - 1e-9;
 
-    List<bool> remove(cloud.size(), false);
     label i = 0;
 
     // The particles that go back, placed all together after the loop
     DynamicList<sphParcel*> going;
     DynamicList<label> goingIndex;
-    DynamicList<label> goingCell;
-    DynamicList<label> goingKey;
-    DynamicList<scalar> goingVolume;
-    DynamicList<vector> goingM;
     DynamicList<bool> goingLanded;
 
     for (sphParcel& p : cloud)
@@ -210,54 +205,27 @@ Foam::label Foam::absorptionModels::alphaThreshold::absorb
             continue;
         }
 
-        const vector m
-        (
-            returnMomentum_ ? vector(p.rho()*p.U()) : vector(Zero)
-        );
-
         going.append(&p);
         goingIndex.append(pi);
-        goingCell.append(p.cell());
-        goingKey.append(p.originId());
-        goingVolume.append(p.volume());
-        goingM.append(m);
         goingLanded.append(landed);
     }
 
-    // Collective (the neighbours across processor boundaries take part)
-    scalarField left;
-    deposit
+    const boolList removed
     (
-        goingCell, goingKey, goingVolume, goingM, full, dVolume, dMomentum,
-        left
+        giveBack
+        (
+            cloud, alpha, alpha0, full, going, goingIndex, returnMomentum_,
+            dVolume, dMomentum, nPartial_, carriedVolume_
+        )
     );
 
-    forAll(going, k)
+    forAll(removed, k)
     {
-        if (left[k] > 0)
+        if (removed[k])
         {
-            // Not all of it fits: the particle carries the rest
-            going[k]->volume() = left[k];
-            ++nPartial_;
-            carriedVolume_ += left[k];
-        }
-        else
-        {
-            remove[goingIndex[k]] = true;
-            if (goingLanded[k])
-            {
-                ++nLanded_;
-            }
-            else
-            {
-                ++nReturned_;
-            }
+            ++(goingLanded[k] ? nLanded_ : nReturned_);
         }
     }
-
-    applyVolume(alpha, alpha0, dVolume);
-
-    cloud.removeParticles(remove);
 
     return nLanded_ + nReturned_;
 }

@@ -44,6 +44,33 @@ Foam::seedingModel::seedingModel
 
 // * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
 
+Foam::scalar Foam::seedingModel::meanCellSize(const fvMesh& mesh)
+{
+    const label nD = mesh.nSolutionD();
+    const Vector<label>& solD = mesh.solutionD();
+    const boundBox& bb = mesh.bounds();
+
+    scalar depth = 1;
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        if (solD[d] < 0)
+        {
+            depth *= bb.span()[d];
+        }
+    }
+
+    scalar sum = 0;
+    for (const scalar v : mesh.V())
+    {
+        sum += pow(v/depth, 1.0/nD);
+    }
+
+    return
+        returnReduce(sum, sumOp<scalar>())
+       /max(returnReduce(mesh.nCells(), sumOp<label>()), 1);
+}
+
+
 bool Foam::seedingModel::checkCourantLimits
 (
     const scalar gamma,

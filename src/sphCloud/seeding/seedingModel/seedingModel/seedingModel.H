@@ -144,7 +144,21 @@ public:
         );
 
 
+        //- The mean cell size over the mesh [m]: (V/D)^(1/d) averaged,
+        //  d the number of solved directions and D the mesh's extent in
+        //  the others (1 in 3D)
+        static scalar meanCellSize(const fvMesh& mesh);
+
+
     // Member Functions
+
+        //- The nominal spacing of the particles the model makes [m], for
+        //  a smoothing length given relative to it (sphDynamics
+        //  hOverSpacing); negative if the model cannot tell
+        virtual scalar nominalSpacing() const
+        {
+            return -1;
+        }
 
         //- The coefficients dictionary
         const dictionary& coeffs() const

@@ -209,6 +209,19 @@ bool Foam::seedingModels::underResolvedCell::underResolved
 }
 
 
+Foam::scalar Foam::seedingModels::underResolvedCell::nominalSpacing() const
+{
+    if (particleVolume_ > 0)
+    {
+        // The cell size of a cell of that volume, as meanCellSize counts it
+        const label nD = mesh_.nSolutionD();
+        const scalar V1 = gAverage(mesh_.V());
+        return meanCellSize(mesh_)*pow(particleVolume_/V1, 1.0/nD);
+    }
+    return particleSpacing_*meanCellSize(mesh_);
+}
+
+
 Foam::scalar Foam::seedingModels::underResolvedCell::particleVolume
 (
     const label celli

@@ -176,6 +176,11 @@ public:
             const scalar dt
         ) const;
 
+        //- Nominal particle spacing [m]: particleSpacing times the mean
+        //  cell size, or the side of a particleVolume (in 2D a column one
+        //  mesh deep)
+        virtual scalar nominalSpacing() const;
+
         //- Particle volume used in cell celli [m^3]
         scalar particleVolume(const label celli) const;
 

@@ -1,0 +1,154 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, built on OpenFOAM v1912.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+Class
+    Foam::absorptionModels::resolvedLiquid
+
+Description
+    Returns SPH particles to the VOF grid only where the grid resolves the
+    liquid they fall into: the particle's cell holds liquid
+    (alpha > alphaAbsorb) and a full cell (alpha > alphaFull) lies within
+    'layers' layers of point neighbours (liquidThickness, the test that
+    the thinLiquid seeding model negates).  A particle that flies inside
+    a thin sheet or a smeared drop of the grid is not put back into it:
+    that is where the grid's diffusion would take it again.
+
+    Rules, on the alpha at the start of the call:
+    - a particle in gas (alpha < airborneAlpha) is marked airborne;
+    - a particle in resolved liquid is absorbed when it is airborne or
+      at least minAge old.
+    Its volume goes back to alpha with deposit(), all such particles of
+    the step together (own cell first, the excess to the face neighbours
+    with room, across processor boundaries too), with its momentum if
+    returnMomentum is on; what does not fit stays in the particle.  The
+    conservation contract is absorptionModel's.  Moving bodies are walls
+    (their solid fraction counts as full).
+
+    Defaults: alphaAbsorb 0.5 (the VOF surface), alphaFull 0.9 and
+    layers 1 (thinLiquid's), airborneAlpha 0.5, minAge 0: with thinLiquid
+    a cell converts whole, so a fresh particle sits in an emptied cell and
+    is airborne at once; its cell was thin, so it is not resolved.
+
+Usage
+    \verbatim
+    subModels
+    {
+        absorptionModel resolvedLiquid;
+        resolvedLiquidCoeffs
+        {
+            alphaAbsorb     0.5;
+            alphaFull       0.9;
+            layers          1;
+            airborneAlpha   0.5;
+            minAge          0;      // [s]
+            returnMomentum  true;
+        }
+    }
+    \endverbatim
+
+SourceFiles
+    resolvedLiquid.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef resolvedLiquid_H
+#define resolvedLiquid_H
+
+#include "absorptionModel.H"
+#include "liquidThickness.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace absorptionModels
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class resolvedLiquid Declaration
+\*---------------------------------------------------------------------------*/
+
+class resolvedLiquid
+:
+    public absorptionModel
+{
+    // Private Data
+
+        //- Alpha above which a cell holds liquid
+        scalar alphaAbsorb_;
+
+        //- Alpha below which a cell is gas
+        scalar airborneAlpha_;
+
+        //- Age [s] from which a non-airborne particle may be absorbed
+        scalar minAge_;
+
+        //- Return the particles' momentum to the grid
+        bool returnMomentum_;
+
+        //- The thickness test
+        autoPtr<liquidThickness> thickness_;
+
+        //- Last call (this processor): particles absorbed, kept in part
+        label nAbsorbed_;
+        label nPartial_;
+        scalar carriedVolume_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("resolvedLiquid");
+
+
+    // Constructors
+
+        resolvedLiquid(const dictionary& subModels, const fvMesh& mesh);
+
+
+    //- Destructor
+    virtual ~resolvedLiquid() = default;
+
+
+    // Member Functions
+
+        //- Last call: particles kept with the volume that did not fit
+        label nPartial() const
+        {
+            return nPartial_;
+        }
+
+        //- Absorb the particles in resolved liquid (see Description)
+        virtual label absorb
+        (
+            sphCloud& cloud,
+            volScalarField& alpha,
+            const scalar deltaT,
+            scalarField& dVolume,
+            vectorField& dMomentum
+        );
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace absorptionModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,306 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, built on OpenFOAM v1912.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+\*---------------------------------------------------------------------------*/
+
+#include "thinLiquid.H"
+#include "addToRunTimeSelectionTable.H"
+#include "plicReconstruction.H"
+#include "interpolationCellPoint.H"
+#include "fvcGrad.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace seedingModels
+{
+    defineTypeNameAndDebug(thinLiquid, 0);
+    addToRunTimeSelectionTable(seedingModel, thinLiquid, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::seedingModels::thinLiquid::thinLiquid
+(
+    const dictionary& subModels,
+    const fvMesh& mesh
+)
+:
+    seedingModel(typeName, subModels, mesh),
+    particleSpacing_(0.5),
+    alphaMin_(0.01),
+    alphaMax_(0.99),
+    outwardOnly_(true),
+    wallCells_(false),
+    wallLayers_(1),
+    seedFraction_(1),
+    maxParticlesPerCell_(1000),
+    thickness_()
+{
+    // Errors name the file and line: the coefficients of subModels itself
+    const dictionary* dictPtr =
+        subModels.findDict(word(typeName) + "Coeffs", keyType::LITERAL);
+    const dictionary& dict = (dictPtr ? *dictPtr : coeffs_);
+
+    const wordList valid
+    ({
+        "particleSpacing", "alphaFull", "layers", "alphaMin", "alphaMax",
+        "outwardOnly", "wallCells", "wallLayers", "seedFraction",
+        "maxParticlesPerCell"
+    });
+    for (const entry& e : dict)
+    {
+        if (!valid.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown entry '" << e.keyword() << "' in "
+                << dict.name() << nl
+                << "Valid entries: " << flatOutput(valid)
+                << exit(FatalIOError);
+        }
+    }
+
+    particleSpacing_ =
+        dict.getOrDefault<scalar>("particleSpacing", particleSpacing_);
+    if (!(particleSpacing_ > 0 && particleSpacing_ <= 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'particleSpacing' = " << particleSpacing_
+            << " must lie in (0, 1]" << exit(FatalIOError);
+    }
+
+    const scalar alphaFull = dict.getOrDefault<scalar>("alphaFull", 0.9);
+    const label layers = dict.getOrDefault<label>("layers", 1);
+
+    alphaMin_ = dict.getOrDefault<scalar>("alphaMin", alphaMin_);
+    alphaMax_ = dict.getOrDefault<scalar>("alphaMax", alphaMax_);
+    if (!(alphaMin_ >= 0 && alphaMin_ < alphaMax_ && alphaMax_ <= 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entries 'alphaMin' = " << alphaMin_ << " and 'alphaMax' = "
+            << alphaMax_ << " must satisfy 0 <= alphaMin < alphaMax <= 1"
+            << exit(FatalIOError);
+    }
+    if (!(alphaFull > alphaMin_ && alphaFull <= 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'alphaFull' = " << alphaFull
+            << " must lie in (alphaMin, 1]" << exit(FatalIOError);
+    }
+    if (layers < 0 || layers > 10)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'layers' = " << layers << " must lie in [0, 10]"
+            << exit(FatalIOError);
+    }
+
+    outwardOnly_ = dict.getOrDefault<bool>("outwardOnly", outwardOnly_);
+    wallCells_ = dict.getOrDefault<bool>("wallCells", wallCells_);
+    wallLayers_ = dict.getOrDefault<label>("wallLayers", wallLayers_);
+    if (wallLayers_ < 0 || wallLayers_ > 10)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'wallLayers' = " << wallLayers_
+            << " must lie in [0, 10]" << exit(FatalIOError);
+    }
+
+    seedFraction_ = dict.getOrDefault<scalar>("seedFraction", seedFraction_);
+    if (!(seedFraction_ > 0 && seedFraction_ <= 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'seedFraction' = " << seedFraction_
+            << " must lie in (0, 1]" << exit(FatalIOError);
+    }
+
+    maxParticlesPerCell_ =
+        dict.getOrDefault<label>("maxParticlesPerCell", maxParticlesPerCell_);
+    if (maxParticlesPerCell_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'maxParticlesPerCell' = " << maxParticlesPerCell_
+            << " must be at least 1" << exit(FatalIOError);
+    }
+
+    thickness_.reset(new liquidThickness(mesh, alphaFull, layers));
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::seedingModels::thinLiquid::particleVolume
+(
+    const label celli
+) const
+{
+    return mesh_.V()[celli]*pow(particleSpacing_, mesh_.nSolutionD());
+}
+
+
+Foam::boolList Foam::seedingModels::thinLiquid::thinCells
+(
+    const scalarField& alpha
+) const
+{
+    boolList thin(alpha.size(), false);
+
+    // A cheap scan first: without surface cells anywhere no layers are
+    // grown (a calm scene pays for this scan only)
+    bool any = false;
+    forAll(alpha, celli)
+    {
+        if (alpha[celli] > alphaMin_ && alpha[celli] < alphaMax_)
+        {
+            any = true;
+            break;
+        }
+    }
+    if (!returnReduce(any, orOp<bool>()))
+    {
+        return thin;
+    }
+
+    const boolList resolved(thickness_->resolved(alpha));
+    // Collective on first use: made by all processors here
+    const boolList& wall = thickness_->wallCells(wallLayers_);
+
+    forAll(alpha, celli)
+    {
+        thin[celli] =
+            alpha[celli] > alphaMin_
+         && alpha[celli] < alphaMax_
+         && !resolved[celli]
+         && (wallCells_ || !wall[celli]);
+    }
+
+    return thin;
+}
+
+
+Foam::label Foam::seedingModels::thinLiquid::seed
+(
+    const volScalarField& alpha,
+    const volVectorField& U,
+    const scalar rho,
+    IDLList<sphParcel>& particles,
+    scalarField& dV
+) const
+{
+    dV.setSize(mesh_.nCells());
+    dV = 0;
+
+    const boolList thin(thinCells(alpha.primitiveField()));
+
+    DynamicList<label> candidates;
+    forAll(thin, celli)
+    {
+        if (thin[celli])
+        {
+            candidates.append(celli);
+        }
+    }
+
+    // The gradient and the interpolation exchange processor values: all
+    // processors make them, or none
+    if (!returnReduce(candidates.size() > 0, orOp<bool>()))
+    {
+        return 0;
+    }
+
+    const volVectorField gradAlpha(fvc::grad(alpha));
+    const interpolationCellPoint<vector> UInterp(U);
+    const scalar quantum = plicReconstruction::positionQuantum(mesh_);
+    const label timeIndex = mesh_.time().timeIndex();
+
+    label nNew = 0;
+
+    for (const label celli : candidates)
+    {
+        const vector nOut =
+            plicReconstruction::youngsNormal(gradAlpha[celli]);
+
+        if
+        (
+            mag(nOut) == 0
+         || (bodies_ && bodies_->covered(celli))
+         || (outwardOnly_ && (U[celli] & nOut) <= 0)
+        )
+        {
+            continue;
+        }
+
+        const scalar available = seedFraction_*alpha[celli]*mesh_.V()[celli];
+        const label n = min
+        (
+            label(available/particleVolume(celli) + 0.5),
+            maxParticlesPerCell_
+        );
+        if (n < 1)
+        {
+            continue;
+        }
+        const scalar vp = available/n;
+
+        const plicReconstruction plic(mesh_, celli, nOut, alpha[celli]);
+
+        const label seed = plicReconstruction::randomSeed
+        (
+            mesh_.cellCentres()[celli],
+            quantum,
+            timeIndex
+        );
+        Random rnd(seed);
+
+        const List<point> pts = plic.samplePoints(n, rnd);
+
+        scalar taken = 0;
+        label nMade = 0;
+        forAll(pts, k)
+        {
+            // A body is a wall: no particle inside it (its liquid stays)
+            if (bodies_ && bodies_->inside(pts[k]))
+            {
+                continue;
+            }
+
+            particles.append
+            (
+                new sphParcel
+                (
+                    mesh_,
+                    pts[k],
+                    celli,
+                    UInterp.interpolate(pts[k], celli),
+                    vp,
+                    rho,
+                    plicReconstruction::randomSeed(seed, k)
+                )
+            );
+            taken += vp;
+            ++nMade;
+        }
+
+        // Exactly what the particles carry (n*vp differs from alpha*V by
+        // round-off only; the ledger stays closed)
+        dV[celli] = taken;
+        nNew += nMade;
+    }
+
+    return nNew;
+}
+
+
+// ************************************************************************* //

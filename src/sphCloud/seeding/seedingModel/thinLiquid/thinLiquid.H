@@ -1,0 +1,187 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, built on OpenFOAM v1912.
+
+    OpenFOAM is free software: you can redistribute it and/or modify it
+    under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+Class
+    Foam::seedingModels::thinLiquid
+
+Description
+    Seeds SPH particles where the liquid is thinner than the grid resolves:
+    surface cells (alphaMin < alpha < alphaMax) with no full cell
+    (alpha > alphaFull) within 'layers' layers of point neighbours
+    (liquidThickness), optionally only where the liquid moves out of the
+    liquid (outwardOnly: u.n > 0, n = -grad(alpha)/|grad(alpha)|) and
+    away from walls (wallCells false: a cell with a wall face, and its
+    point neighbours to wallLayers layers, does not seed; liquid that
+    runs along a wall, a dam break's surge front on the floor or a film
+    climbing a wall, is thin but is no splash).
+
+    Unlike eq. 1 of the report (underResolvedCell) the test does not look
+    at the speed: a well-resolved body of liquid falling fast has full
+    cells inside and is left to the grid; a thin crown sheet rising slowly
+    is taken.  bench/splashStudy/diagnose.py chose it (doc/splash-accuracy.md).
+
+    A selected cell converts whole (seedFraction 1 by default): its liquid
+    alpha*V is split into n = round(seedFraction*alpha*V/v) particles of
+    equal volume seedFraction*alpha*V/n, with v = s^d V the nominal
+    particle volume (s = particleSpacing, a fraction of the cell's size,
+    d the number of solved directions: in a 2D case the particles are
+    columns one cell deep).  A cell whose liquid is less than half a
+    nominal particle keeps it.  The particles are placed below the PLIC
+    plane (Youngs normal) at random but reproducibly (seed from the cell
+    centre and the time index), with the grid velocity interpolated at
+    their positions, as underResolvedCell does.  Bodies: as for every
+    seeding model (seedingModel::setBodies).
+
+Usage
+    \verbatim
+    subModels
+    {
+        seedingModel    thinLiquid;
+        thinLiquidCoeffs
+        {
+            particleSpacing 0.5;    // particle size / cell size, (0, 1]
+            alphaFull       0.9;    // a full cell
+            layers          1;      // point-neighbour layers searched
+            alphaMin        0.01;
+            alphaMax        0.99;
+            outwardOnly     true;
+            wallCells       false;
+            wallLayers      1;      // and not their neighbours
+            seedFraction    1;
+            maxParticlesPerCell 1000;
+        }
+    }
+    \endverbatim
+
+    \table
+        Property        | Description                     | Required | Default
+        particleSpacing | particle size / cell size       | no  | 0.5
+        alphaFull       | alpha of a full cell            | no  | 0.9
+        layers          | layers searched for a full cell | no  | 1
+        alphaMin        | lower alpha of a surface cell   | no  | 0.01
+        alphaMax        | upper alpha of a surface cell   | no  | 0.99
+        outwardOnly     | only where u.n > 0              | no  | true
+        wallCells       | seed in cells with a wall face  | no  | false
+        wallLayers      | layers next to those not seeding | no | 1
+        seedFraction    | fraction of alpha*V converted   | no  | 1
+        maxParticlesPerCell | cap per cell and step       | no  | 1000
+    \endtable
+
+SourceFiles
+    thinLiquid.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef thinLiquid_H
+#define thinLiquid_H
+
+#include "seedingModel.H"
+#include "liquidThickness.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace seedingModels
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class thinLiquid Declaration
+\*---------------------------------------------------------------------------*/
+
+class thinLiquid
+:
+    public seedingModel
+{
+    // Private Data
+
+        //- Particle size relative to the cell size
+        scalar particleSpacing_;
+
+        //- Surface cell range
+        scalar alphaMin_;
+        scalar alphaMax_;
+
+        //- Only where u.n > 0
+        bool outwardOnly_;
+
+        //- Seed in cells with a wall face
+        bool wallCells_;
+
+        //- Layers of cells next to the wall cells that do not seed either
+        label wallLayers_;
+
+        //- Fraction of alpha*V converted in a seeded cell
+        scalar seedFraction_;
+
+        //- Cap on the particles per cell and step
+        label maxParticlesPerCell_;
+
+        //- The thickness test
+        autoPtr<liquidThickness> thickness_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("thinLiquid");
+
+
+    // Constructors
+
+        thinLiquid(const dictionary& subModels, const fvMesh& mesh);
+
+
+    //- Destructor
+    virtual ~thinLiquid() = default;
+
+
+    // Member Functions
+
+        //- Nominal particle spacing: particleSpacing times the mean cell
+        //  size [m]
+        virtual scalar nominalSpacing() const
+        {
+            return particleSpacing_*meanCellSize(mesh_);
+        }
+
+        //- Nominal particle volume in cell celli [m^3]
+        scalar particleVolume(const label celli) const;
+
+        //- Per cell: does it meet the test (alpha range, no full cell
+        //  near, off walls)?  Collective in parallel.
+        boolList thinCells(const scalarField& alpha) const;
+
+        virtual label seed
+        (
+            const volScalarField& alpha,
+            const volVectorField& U,
+            const scalar rho,
+            IDLList<sphParcel>& particles,
+            scalarField& dV
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace seedingModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
