@@ -13,15 +13,27 @@ above the level) and the volume of the symmetric difference of the liquid
 regions (particles as cubes of their own volume), errors as time means
 scaled by the ball's volume or radius.
 
+Competitors (--runs, each solver:n): stock interFoam, hybridInterFoam
+(with --cloud, a sphCloudProperties used as it is, e.g. the default
+etc/caseDicts/sphCloudProperties; without, dropSplash2D's cloud scaled to
+the cell), interIsoFoam (isoAdvector, the tutorials' alpha settings) and
+interFoamAMR (interFoam with dynamicRefineFvMesh, one level of refinement
+where 0.01 < alpha < 0.99, refined every step, one buffer layer; its cells
+are put on the lattice by their centres and refinement levels).  Every
+run's measures are kept in --results/cache; --reuse takes them from there
+instead of running again (the reference in particular).
+
     . etc/bashrc && build/venv/bin/python bench/splashStudy/study3d.py \\
         [--end-time 0.03] [--write-interval 0.005] [--hybrid PATH] \\
-        [--results bench/splashStudy/results3d]
+        [--cloud FILE] [--runs interFoam:32 hybridInterFoam:32 ...] \\
+        [--reuse] [--results bench/splashStudy/results3d]
 """
 
 import argparse
 import csv
 import datetime
 import importlib.util
+import json
 import math
 import os
 import shutil
@@ -91,7 +103,44 @@ boundary
 """
 
 
-def make_case(root, n, solver, end_time, write_interval):
+AMR_DICT = """FoamFile
+{
+    version     2.0;
+    format      ascii;
+    class       dictionary;
+    object      dynamicMeshDict;
+}
+dynamicFvMesh   dynamicRefineFvMesh;
+refineInterval  1;
+field           alpha.water;
+lowerRefineLevel 0.01;
+upperRefineLevel 0.99;
+unrefineLevel   10;
+nBufferLayers   1;
+maxRefinement   1;
+maxCells        5000000;
+correctFluxes
+(
+    (phi none)
+    (nHatf none)
+    (rhoPhi none)
+    (alphaPhi0.water none)
+    (ghf none)
+    (alphaPhiUn none)
+);
+dumpLevel       true;
+"""
+
+ISO_ALPHA = {"isoFaceTol": 1e-6, "surfCellTol": 1e-6, "nAlphaBounds": 3,
+             "snapTol": 1e-12, "clip": True, "nAlphaSubCycles": 1,
+             "cAlpha": 1}
+
+APPLICATION = {"interFoam": "interFoam", "interFoamAMR": "interFoam",
+               "interIsoFoam": "interIsoFoam",
+               "hybridInterFoam": "hybridInterFoam"}
+
+
+def make_case(root, n, solver, end_time, write_interval, cloud=None):
     case = Path(root) / f"splash3d_{solver}_{n}"
     shutil.copytree(s2.BASE_CASE, case)
     shutil.copytree(case / "0.orig", case / "0")
@@ -104,18 +153,24 @@ def make_case(root, n, solver, end_time, write_interval):
         del bf["frontAndBack"]
         ff["boundaryField"] = bf
     d = WIDTH / n
-    props = FoamFile(case / "constant" / "sphCloudProperties")
-    coeffs = props["subModels"]["underResolvedCellCoeffs"]
-    del coeffs["particleSpacing"]
-    coeffs["particleVolume"] = (s2.SPACING * d)**3
-    props["subModels"]["underResolvedCellCoeffs"] = coeffs
-    props["subModels"]["sphDynamics"]["h"] = \
-        s2.H_OVER_SPACING * s2.SPACING * d
-    props["subModels"]["sphDynamics"]["Uref"] = 2 * SPEED
-    if solver == "interFoam":
+    if solver != "hybridInterFoam":
         (case / "constant" / "sphCloudProperties").unlink()
+    elif cloud is not None:
+        shutil.copy(cloud, case / "constant" / "sphCloudProperties")
+    else:
+        scale_cloud(case, d)
+    fv = FoamCase(case).fv_solution
+    if solver == "interIsoFoam":
+        fv["solvers"]['"alpha.water.*"'] = ISO_ALPHA
+    if solver == "interFoamAMR":
+        (case / "constant" / "dynamicMeshDict").write_text(AMR_DICT)
+        solvers = fv["solvers"]
+        pcorr = dict(solvers["p_rgh"])
+        pcorr["tolerance"] = 1e-4
+        pcorr["relTol"] = 0
+        fv["solvers"]['"pcorr.*"'] = pcorr
     control = FoamCase(case).control_dict
-    control["application"] = solver
+    control["application"] = APPLICATION[solver]
     control["endTime"] = end_time
     control["writeInterval"] = write_interval
     control["writeFormat"] = "binary"
@@ -127,6 +182,18 @@ def make_case(root, n, solver, end_time, write_interval):
     u[ball, 1] = -SPEED
     s2.set_field(case / "0" / "U", u)
     return case
+
+
+def scale_cloud(case, d):
+    """dropSplash2D's cloud with the particle size and h scaled to d."""
+    props = FoamFile(case / "constant" / "sphCloudProperties")
+    coeffs = props["subModels"]["underResolvedCellCoeffs"]
+    del coeffs["particleSpacing"]
+    coeffs["particleVolume"] = (s2.SPACING * d)**3
+    props["subModels"]["underResolvedCellCoeffs"] = coeffs
+    props["subModels"]["sphDynamics"]["h"] = \
+        s2.H_OVER_SPACING * s2.SPACING * d
+    props["subModels"]["sphDynamics"]["Uref"] = 2 * SPEED
 
 
 def lattice(alpha, n, pts=None, vol=None):
@@ -155,6 +222,40 @@ def lattice(alpha, n, pts=None, vol=None):
     return np.clip(F, 0, 1)
 
 
+def amr_lattice(case, step, n):
+    """Liquid fraction on the lattice of an AMR run: every cell by its
+    centre and refinement level (size d/2^level, d the base cell)."""
+    subprocess.run(["postProcess", "-func", "writeCellCentres", "-time",
+                    step.name], cwd=case, check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+    alpha = np.asarray(step["alpha.water"].internal_field, dtype=float)
+    C = np.asarray(step["C"].internal_field, dtype=float)
+    if "cellLevel" in step:
+        level = np.asarray(step["cellLevel"].internal_field, dtype=float)
+        if level.ndim == 0:
+            level = np.full(len(alpha), float(level))
+    else:
+        level = np.zeros(len(alpha))
+    if alpha.ndim == 0:
+        alpha = np.full(len(C), float(alpha))
+    d = WIDTH / REF
+    F = np.zeros((REF, 3 * REF // 2, REF))
+    k = REF // n
+    for lev in np.unique(level):
+        m = level == lev
+        size = k / 2**int(lev)          # lattice cells across
+        if size < 1:
+            raise SystemExit("AMR cells finer than the lattice")
+        lo = np.rint(C[m] / d - 0.5 * size).astype(int)
+        s_ = int(round(size))
+        for dz in range(s_):
+            for dy in range(s_):
+                for dx in range(s_):
+                    F[lo[:, 2] + dz, lo[:, 1] + dy, lo[:, 0] + dx] = \
+                        alpha[m]
+    return F, len(alpha)
+
+
 def measures(F):
     d = WIDTH / REF
     nz, ny, nx = F.shape
@@ -171,58 +272,112 @@ def measures(F):
     return above, top, reach, liquid
 
 
+def run_one(solver, n, opts, build, results, commit):
+    """Run one competitor and measure it: (series {t: measures}, row)."""
+    with tempfile.TemporaryDirectory(prefix="splash3d") as tmp:
+        case = make_case(tmp, n, solver, opts.end_time,
+                         opts.write_interval, opts.cloud)
+        exe, lib_path, digest = build
+        load = os.getloadavg()[0]
+        wall, cpu = s2.run_measured([exe], case, "log", lib_path)
+        log = (case / "log").read_text()
+        shutil.copy(case / "log", results / "logs" / f"log.{solver}_{n}")
+        steps = log.count("\nTime = ")
+        counts = [int(line.split()[4]) for line in log.splitlines()
+                  if line.startswith("Cloud sphCloud: particles =")]
+        cells = []
+        series = {}
+        for step in FoamCase(case):
+            if solver == "interFoamAMR":
+                F, ncells = amr_lattice(case, step, n)
+                cells.append(ncells)
+            else:
+                alpha = np.asarray(step["alpha.water"].internal_field,
+                                   dtype=float)
+                if alpha.ndim == 0:
+                    alpha = np.full(3 * n**3 // 2, float(alpha))
+                pts = vol = None
+                if (case / step.name / "lagrangian").is_dir():
+                    pts, vol = s2.read_particles(case, step.name)
+                F = lattice(alpha, n, pts, vol)
+            series[round(step.time, 9)] = measures(F)
+    row = {
+        "solver": solver, "grid": f"{n} x {3 * n // 2} x {n}",
+        "cells": 3 * n**3 // 2, "steps": steps,
+        "wall_s": f"{wall:.1f}", "cpu_s": f"{cpu:.1f}",
+        "particles_max": max(counts) if counts else 0,
+        "cloud": opts.cloud.name if (opts.cloud and
+                                     solver == "hybridInterFoam") else "",
+        "date": datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M UTC"),
+        "commit": commit, "load_avg": f"{load:.1f}",
+        "build_sha256": digest}
+    if cells:
+        row["cells"] = max(cells)
+    return series, row
+
+
+def save_cache(results, solver, n, series, row):
+    times = sorted(series)
+    np.savez_compressed(
+        results / "cache" / f"{solver}_{n}.npz", times=np.array(times),
+        values=np.array([series[t][:3] for t in times]),
+        masks=np.array([series[t][3] for t in times]))
+    (results / "cache" / f"{solver}_{n}.json").write_text(json.dumps(row))
+
+
+def load_cache(results, solver, n):
+    npz = results / "cache" / f"{solver}_{n}.npz"
+    if not npz.exists():
+        return None
+    c = np.load(npz)
+    series = {float(t): tuple(v) + (m,) for t, v, m in
+              zip(c["times"], c["values"], c["masks"])}
+    row = json.loads((results / "cache" / f"{solver}_{n}.json").read_text())
+    return series, row
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--end-time", type=float, default=0.03)
     parser.add_argument("--write-interval", type=float, default=0.005)
     parser.add_argument("--hybrid", type=Path,
                         default=s2.SOLVERS["hybridInterFoam"])
+    parser.add_argument("--cloud", type=Path, default=None)
+    parser.add_argument("--runs", nargs="+", default=[
+        "interFoam:32", "hybridInterFoam:32", f"interFoam:{REF}"])
+    parser.add_argument("--reuse", action="store_true",
+                        help="take runs measured before from the cache")
     parser.add_argument("--results", type=Path, default=HERE / "results3d")
     opts = parser.parse_args()
     results = opts.results.resolve()
     (results / "logs").mkdir(parents=True, exist_ok=True)
+    (results / "cache").mkdir(exist_ok=True)
+    if opts.cloud is not None:
+        opts.cloud = opts.cloud.resolve()
     s2.SOLVERS["hybridInterFoam"] = opts.hybrid
     nproc, model, commit = s2.machine()
-    runs = [(32, "interFoam"), (32, "hybridInterFoam"), (REF, "interFoam")]
+    runs = [(int(r.split(":")[1]), r.split(":")[0]) for r in opts.runs]
+    if (REF, "interFoam") not in runs:
+        runs.append((REF, "interFoam"))
     rows, data = [], {}
     with tempfile.TemporaryDirectory(prefix="splash3dBuild") as builds_dir:
-        builds = {s: s2.snapshot(s, Path(builds_dir) / s)
-                  for s in ("interFoam", "hybridInterFoam")}
+        builds = {}
         for n, solver in runs:
-            with tempfile.TemporaryDirectory(prefix="splash3d") as tmp:
-                case = make_case(tmp, n, solver, opts.end_time,
-                                 opts.write_interval)
-                exe, lib_path, digest = builds[solver]
-                load = os.getloadavg()[0]
-                wall, cpu = s2.run_measured([exe], case, "log", lib_path)
-                log = (case / "log").read_text()
-                shutil.copy(case / "log", results / "logs" /
-                            f"log.{solver}_{n}")
-                steps = log.count("\nTime = ")
-                counts = [int(line.split()[4]) for line in log.splitlines()
-                          if line.startswith("Cloud sphCloud: particles =")]
-                series = {}
-                for step in FoamCase(case):
-                    alpha = np.asarray(step["alpha.water"].internal_field,
-                                       dtype=float)
-                    if alpha.ndim == 0:
-                        alpha = np.full(3 * n**3 // 2, float(alpha))
-                    pts = vol = None
-                    if (case / step.name / "lagrangian").is_dir():
-                        pts, vol = s2.read_particles(case, step.name)
-                    series[round(step.time, 9)] = measures(
-                        lattice(alpha, n, pts, vol))
-                data[(solver, n)] = series
-                rows.append({
-                    "solver": solver, "grid": f"{n} x {3 * n // 2} x {n}",
-                    "cells": 3 * n**3 // 2, "steps": steps,
-                    "wall_s": f"{wall:.1f}", "cpu_s": f"{cpu:.1f}",
-                    "particles_max": max(counts) if counts else 0,
-                    "date": datetime.datetime.utcnow().strftime(
-                        "%Y-%m-%d %H:%M UTC"),
-                    "commit": commit, "load_avg": f"{load:.1f}",
-                    "build_sha256": digest})
-                print(rows[-1], flush=True)
+            cached = load_cache(results, solver, n) if opts.reuse else None
+            if cached is None:
+                app = APPLICATION[solver]
+                if app not in builds:
+                    exe = s2.SOLVERS.get(app, Path(f"/usr/bin/{app}"))
+                    builds[app] = s2.benchlib.snapshot(
+                        exe, Path(builds_dir) / app)
+                series, row = run_one(solver, n, opts, builds[app],
+                                      results, commit)
+                save_cache(results, solver, n, series, row)
+            else:
+                series, row = cached
+            data[(solver, n)] = series
+            rows.append(row)
+            print(row, flush=True)
 
     ref = data[("interFoam", REF)]
     times = sorted(ref)

@@ -130,14 +130,18 @@ Foam::dictionary Foam::sphCoupling::sphDynamicsDict
     {
         const scalar ratio =
             given.getOrDefault<scalar>("hOverSpacing", 1.2);
-        const scalar spacing = seeding_->nominalSpacing();
-        if (!(ratio > 0) || !(spacing > 0))
+        if (!(ratio > 0))
         {
             FatalIOErrorInFunction(given)
-                << "Entry 'h' is not given and cannot be derived: "
-                << "hOverSpacing " << ratio << ", the seeding model's "
-                << "particle spacing " << spacing
-                << exit(FatalIOError);
+                << "Entry 'hOverSpacing' = " << ratio
+                << " must be positive" << exit(FatalIOError);
+        }
+        // A model that makes no particles (none) cannot tell: half the
+        // mean cell size, the default spacing of the seeding models
+        scalar spacing = seeding_->nominalSpacing();
+        if (!(spacing > 0))
+        {
+            spacing = 0.5*seedingModel::meanCellSize(mesh_);
         }
         dict.add("h", ratio*spacing);
         Info<< "sphDynamics: h = " << ratio*spacing << " m (hOverSpacing "
