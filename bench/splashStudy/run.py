@@ -102,7 +102,7 @@ def set_field(path, values):
     field.internal_field = values
 
 
-def make_case(root, nx, gamma, spacing=SPACING, cloud=None):
+def make_case(root, nx, gamma, spacing=SPACING, cloud=None, sigma=None):
     """The scene on an nx x 3nx/2 grid, meshed and initialised.  With
     cloud (a sphCloudProperties file) the hybrid runs with that file as it
     is; without, with the cloud of dropSplash2D at the given gamma, the
@@ -126,6 +126,8 @@ def make_case(root, nx, gamma, spacing=SPACING, cloud=None):
         [0, HEIGHT, DEPTH]]
     (case / "system" / "setFieldsDict").unlink()
     dx = WIDTH / nx
+    if sigma is not None:
+        FoamFile(case / "constant" / "transportProperties")["sigma"] = sigma
     if cloud is not None:
         shutil.copy(cloud, case / "constant" / "sphCloudProperties")
     else:
@@ -417,6 +419,9 @@ def main():
                         help="a sphCloudProperties for the hybrid, used as "
                         "it is (e.g. etc/caseDicts/sphCloudProperties); "
                         "default: dropSplash2D's cloud at --gamma")
+    parser.add_argument("--sigma", type=float, default=None,
+                        help="surface tension [N/m] instead of the case's "
+                        "0.07, for every run")
     parser.add_argument("--summary-only", action="store_true")
     opts = parser.parse_args()
 
@@ -444,7 +449,8 @@ def main():
             print(f"{solver}: build {builds[solver][2]}", flush=True)
         for n, solver in runs:
             with tempfile.TemporaryDirectory(prefix="splashStudy") as tmp:
-                case = make_case(tmp, n, opts.gamma, cloud=opts.cloud)
+                case = make_case(tmp, n, opts.gamma, cloud=opts.cloud,
+                                 sigma=opts.sigma)
                 control = FoamCase(case).control_dict
                 control["application"] = solver
                 control["endTime"] = opts.end_time
