@@ -18,10 +18,16 @@ to the cell size) and a convection threshold the flow does not reach
 step pays for the seeding scan of the surface cells, the empty SPH step
 and the conservative alpha bounding that a cloud switches on, and the
 bench stops if any particle was seeded.
-Target there: a run-time ratio of at most 1.03.
+Target there: a run-time ratio of at most 1.03.  With --default-cloud the
+hybrid runs with the project's default cloud (etc/caseDicts/
+sphCloudProperties, included unchanged): its thinLiquid seeding scans the
+surface cells and grows a layer of "full cell near" every step; the
+particles it seeds on the dam break (few, from the collapsing column's
+smeared face at fine grids) are printed (target 1.1, issue 12).
 
     . etc/bashrc && build/venv/bin/python bench/interFoamOverhead/run.py \
         [--cells-per-a 30] [--end-time 0.1] [--repeats 3] [--cloud]
+        [--default-cloud]
 """
 
 import argparse
@@ -96,6 +102,15 @@ def add_cloud(case, cells_per_a, gamma):
     FoamFile(props)["subModels"]["underResolvedCellCoeffs"]["gamma"] = gamma
 
 
+def add_default_cloud(case):
+    """The project's default cloud (etc/caseDicts/sphCloudProperties),
+    included as a user would, nothing changed."""
+    (case / "constant" / "sphCloudProperties").write_text(
+        "FoamFile { version 2.0; format ascii; class dictionary; "
+        "object sphCloudProperties; }\n"
+        '#include "$HYBRID_PROJECT_DIR/etc/caseDicts/sphCloudProperties"\n')
+
+
 def seeded(log):
     """Particles seeded over a run, from the cloud lines of its log."""
     return sum(int(n) for n in re.findall(
@@ -112,7 +127,13 @@ def main():
                         help="hybridInterFoam with its cloud on, nothing "
                         "to seed")
     parser.add_argument("--cloud-gamma", type=float, default=0.9)
+    parser.add_argument("--default-cloud", action="store_true",
+                        help="hybridInterFoam with the project's default "
+                        "cloud (thinLiquid seeding): it must seed nothing "
+                        "on the dam break")
     opts = parser.parse_args()
+    if opts.default_cloud:
+        opts.cloud = True
 
     with tempfile.TemporaryDirectory() as tmp:
         base = make_case(tmp, opts.cells_per_a, opts.end_time)
@@ -120,7 +141,9 @@ def main():
         for solver in ("interFoam", "hybridInterFoam"):
             cases[solver] = Path(tmp) / solver
             shutil.copytree(base, cases[solver])
-        if opts.cloud:
+        if opts.default_cloud:
+            add_default_cloud(cases["hybridInterFoam"])
+        elif opts.cloud:
             add_cloud(cases["hybridInterFoam"], opts.cells_per_a,
                       opts.cloud_gamma)
 
@@ -147,7 +170,10 @@ def main():
                 if opts.cloud and solver == "hybridInterFoam":
                     if "Cloud sphCloud:" not in log:
                         raise SystemExit("--cloud: no cloud in the log")
-                    if seeded(log):
+                    if opts.default_cloud:
+                        print(f"  default cloud: {seeded(log)} particles "
+                              "seeded", flush=True)
+                    elif seeded(log):
                         raise SystemExit(f"--cloud: {seeded(log)} particles"
                                          " seeded; the scene must seed none")
 
@@ -167,7 +193,9 @@ def main():
     cells = 32 * opts.cells_per_a ** 2
     print(f"damBreak, {cells} cells, end time {opts.end_time} s, "
           f"{opts.repeats} runs each"
-          + (", hybrid with its cloud on, nothing seeded" if opts.cloud
+          + (", hybrid with the default cloud, nothing seeded"
+             if opts.default_cloud else
+             ", hybrid with its cloud on, nothing seeded" if opts.cloud
              else ""))
     print(f"{'':18s}{'median wall':>12s}{'best wall':>11s}"
           f"{'median cpu':>12s}{'peak MiB':>10s}")

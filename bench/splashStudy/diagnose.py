@@ -193,6 +193,14 @@ def criteria(alpha, U, dt, dx):
     out["no full within 1, outward, off walls"] = \
         out["no full within 1, outward"] & ~wall
     out["no full within 1, off walls"] = out["no full cell within 1"] & ~wall
+    for lo in (0.05, 0.1, 0.2):
+        out[f"no full within 1, outward, off walls, alpha > {lo}"] = \
+            out["no full within 1, outward, off walls"] & (alpha > lo)
+    nbr_max = ndimage.maximum_filter(alpha, size=3, mode="nearest")
+    for f in (0.3, 0.5):
+        out[f"no full within 1, outward, off walls, alpha >= {f} max nbr"] \
+            = out["no full within 1, outward, off walls"] \
+            & (alpha >= f * nbr_max)
     return out
 
 
