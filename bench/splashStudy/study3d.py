@@ -413,8 +413,40 @@ def main():
             f"| {r['cpu_s']} | {r['particles_max']} | {r['above/V']:.3f} "
             f"| {r['top/r']:.3f} | {r['reach/r']:.3f} "
             f"| {r['symdiff/V']:.3f} |")
+    end = times[-1]
+    lines += ["", f"Liquid above the level at the end ({end} s) as a share "
+              "of the reference's:"]
+    for r, (key, series) in zip(rows, data.items()):
+        lines.append(f"- {r['solver']} {r['grid']}: "
+                     f"{series[end][0] / ref[end][0]:.3f}")
     (results / "table.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
+    plot(results, rows)
+
+
+def plot(results, rows):
+    """Each error against CPU time, every competitor (the reference
+    left out): the Pareto picture."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    keys = ("above/V", "top/r", "reach/r", "symdiff/V")
+    fig, axes = plt.subplots(1, 4, figsize=(14, 3.4))
+    for ax, k in zip(axes, keys):
+        for r in rows:
+            if float(r["cpu_s"]) and r[k] == 0:
+                continue
+            ax.plot(float(r["cpu_s"]), r[k], "o")
+            ax.annotate(r["solver"], (float(r["cpu_s"]), r[k]), fontsize=7,
+                        textcoords="offset points", xytext=(3, 3))
+        ax.set_xscale("log")
+        ax.set_xlabel("CPU time (s)")
+        ax.set_title(k, fontsize=9)
+        ax.grid(alpha=0.3, which="both")
+    axes[0].set_ylabel("mean error against the 2x grid")
+    fig.tight_layout()
+    fig.savefig(results / "error_vs_cpu.png", dpi=80)
+    plt.close(fig)
 
 
 if __name__ == "__main__":
