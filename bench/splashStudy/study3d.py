@@ -26,7 +26,8 @@ instead of running again (the reference in particular).
     . etc/bashrc && build/venv/bin/python bench/splashStudy/study3d.py \\
         [--end-time 0.03] [--write-interval 0.005] [--hybrid PATH] \\
         [--cloud FILE] [--runs interFoam:32 hybridInterFoam:32 ...] \\
-        [--reuse] [--results bench/splashStudy/results3d]
+        [--speed 3] [--sideways 0] [--reuse] \\
+        [--results bench/splashStudy/results3d]
 """
 
 import argparse
@@ -52,6 +53,7 @@ _spec.loader.exec_module(s2)
 WIDTH, HEIGHT = s2.WIDTH, s2.HEIGHT        # x and z 0.2 m, y 0.3 m
 POOL, RADIUS, SPEED = s2.POOL, s2.RADIUS, s2.SPEED
 CENTRE = (0.1, s2.CENTRE[1], 0.1)
+SIDEWAYS = 0.0                              # x velocity of the ball
 VOLUME = 4.0 / 3.0 * math.pi * RADIUS**3
 LEVEL = POOL + VOLUME / WIDTH**2
 REF = 64
@@ -180,6 +182,7 @@ def make_case(root, n, solver, end_time, write_interval, cloud=None):
     s2.set_field(case / "0" / "alpha.water", f)
     u = np.zeros((len(f), 3))
     u[ball, 1] = -SPEED
+    u[ball, 0] = SIDEWAYS
     s2.set_field(case / "0" / "U", u)
     return case
 
@@ -345,10 +348,16 @@ def main():
     parser.add_argument("--cloud", type=Path, default=None)
     parser.add_argument("--runs", nargs="+", default=[
         "interFoam:32", "hybridInterFoam:32", f"interFoam:{REF}"])
+    parser.add_argument("--speed", type=float, default=SPEED,
+                        help="the ball's downward speed [m/s] (3)")
+    parser.add_argument("--sideways", type=float, default=0.0,
+                        help="the ball's speed along x [m/s] (0)")
     parser.add_argument("--reuse", action="store_true",
                         help="take runs measured before from the cache")
     parser.add_argument("--results", type=Path, default=HERE / "results3d")
     opts = parser.parse_args()
+    global SPEED, SIDEWAYS
+    SPEED, SIDEWAYS = opts.speed, opts.sideways
     results = opts.results.resolve()
     (results / "logs").mkdir(parents=True, exist_ok=True)
     (results / "cache").mkdir(exist_ok=True)
