@@ -587,3 +587,41 @@ def test_hostfile_localhost(tmp_path):
     assert "nProcs : 2" in out
     assert re.search(r"^End", out, flags=re.M)
     assert np.abs(read_ledger(case)["drift"]).max() < 1e-10
+
+
+def test_default_cloud_decomposed(tmp_path):
+    """The default cloud (etc/caseDicts/sphCloudProperties: thinLiquid's
+    "full cell near" grown through the mesh points, synchronised across
+    processors; resolvedLiquid's the same) on 2 processors split at the
+    drop's axis: the serial run's counts at every step, the same ledger."""
+    default = ("FoamFile { version 2.0; format ascii; class dictionary; "
+               "object sphCloudProperties; }\n"
+               '#include "$HYBRID_PROJECT_DIR/etc/caseDicts/'
+               'sphCloudProperties"\n')
+    cases = {}
+    for name in ("serial", "np2"):
+        case = prepare(tmp_path / name / "dropSplash2D", end_time=0.03)
+        (case / "constant" / "sphCloudProperties").write_text(default)
+        cases[name] = case
+    run(["hybridInterFoam"], cases["serial"])
+    write_decompose_dict(cases["np2"], 2, "simple", (2, 1, 1))
+    run(["decomposePar"], cases["np2"])
+    rc, out = mpirun(["hybridInterFoam"], cases["np2"], 2,
+                     "log.hybridInterFoam")
+    assert rc == 0, out[-3000:]
+
+    s = cloud_steps((cases["serial"] / "log.hybridInterFoam").read_text())
+    p = cloud_steps(out)
+    print(f"default cloud: serial {len(s)} steps, seeded {s[:, 2].sum():g}"
+          f", absorbed {s[:, 3].sum():g}; np 2 {len(p)} steps, seeded "
+          f"{p[:, 2].sum():g}, absorbed {p[:, 3].sum():g}")
+    assert s[:, 2].sum() > 20, "the serial splash seeds"
+    assert len(p) == len(s)
+    assert np.array_equal(s[:, 1:4], p[:, 1:4])
+
+    ledger_s, ledger_p = read_ledger(cases["serial"]), read_ledger(
+        cases["np2"])
+    total = ledger_s["cells"][0]
+    for k in ("cells", "particles"):
+        assert np.abs(ledger_p[k] - ledger_s[k]).max() / total <= 1e-10
+    assert np.abs(ledger_p["drift"]).max() < 1e-10
