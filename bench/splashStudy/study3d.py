@@ -340,6 +340,7 @@ def load_cache(results, solver, n):
 
 
 def main():
+    global SPEED, SIDEWAYS
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--end-time", type=float, default=0.03)
     parser.add_argument("--write-interval", type=float, default=0.005)
@@ -356,7 +357,6 @@ def main():
                         help="take runs measured before from the cache")
     parser.add_argument("--results", type=Path, default=HERE / "results3d")
     opts = parser.parse_args()
-    global SPEED, SIDEWAYS
     SPEED, SIDEWAYS = opts.speed, opts.sideways
     results = opts.results.resolve()
     (results / "logs").mkdir(parents=True, exist_ok=True)
