@@ -193,6 +193,15 @@ def criteria(alpha, U, dt, dx):
     out["no full within 1, outward, off walls"] = \
         out["no full within 1, outward"] & ~wall
     out["no full within 1, off walls"] = out["no full cell within 1"] & ~wall
+    # "Deep" liquid: full cells whose 8 neighbours are full too (an
+    # erosion by one cell); resolved: within k cells of deep liquid, so
+    # that a sheet one or two full cells thick counts as thin
+    deep = ndimage.binary_erosion(full, structure=EIGHT, border_value=1)
+    for k in (2, 3):
+        near_deep = ndimage.binary_dilation(
+            deep, structure=np.ones((2 * k + 1, 2 * k + 1), dtype=bool))
+        out[f"no deep cell within {k}, outward, off walls"] = \
+            surface & ~near_deep & outward & ~wall
     for lo in (0.05, 0.1, 0.2):
         out[f"no full within 1, outward, off walls, alpha > {lo}"] = \
             out["no full within 1, outward, off walls"] & (alpha > lo)

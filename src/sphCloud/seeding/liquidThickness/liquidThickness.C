@@ -17,6 +17,7 @@ License
 #include "liquidThickness.H"
 #include "syncTools.H"
 #include "wallPolyPatch.H"
+#include "uniformDimensionedFields.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -24,14 +25,17 @@ Foam::liquidThickness::liquidThickness
 (
     const fvMesh& mesh,
     const scalar alphaFull,
-    const label layers
+    const label layers,
+    const label erosion
 )
 :
     mesh_(mesh),
     alphaFull_(alphaFull),
     layers_(layers),
+    erosion_(erosion),
     wallCells_(),
-    wallLayers_(0)
+    wallLayers_(0),
+    floorCells_()
 {}
 
 
@@ -82,6 +86,51 @@ void Foam::liquidThickness::grow
 }
 
 
+void Foam::liquidThickness::shrink
+(
+    boolList& marked,
+    const label layers
+) const
+{
+    const labelListList& cellPoints = mesh_.cellPoints();
+    const labelListList& pointCells = mesh_.pointCells();
+
+    for (label layer = 0; layer < layers; ++layer)
+    {
+        boolList allAtPoint(mesh_.nPoints(), true);
+        forAll(pointCells, pointi)
+        {
+            for (const label celli : pointCells[pointi])
+            {
+                if (!marked[celli])
+                {
+                    allAtPoint[pointi] = false;
+                    break;
+                }
+            }
+        }
+
+        syncTools::syncPointList(mesh_, allAtPoint, andEqOp<bool>(), true);
+
+        forAll(cellPoints, celli)
+        {
+            if (!marked[celli])
+            {
+                continue;
+            }
+            for (const label pointi : cellPoints[celli])
+            {
+                if (!allAtPoint[pointi])
+                {
+                    marked[celli] = false;
+                    break;
+                }
+            }
+        }
+    }
+}
+
+
 Foam::boolList Foam::liquidThickness::resolved
 (
     const scalarField& alpha
@@ -93,6 +142,7 @@ Foam::boolList Foam::liquidThickness::resolved
         near[celli] = alpha[celli] > alphaFull_;
     }
 
+    shrink(near, erosion_);
     grow(near, layers_);
 
     return near;
@@ -124,6 +174,60 @@ const Foam::boolList& Foam::liquidThickness::wallCells
         grow(wall, wallLayers);
     }
     return *wallCells_;
+}
+
+
+const Foam::boolList& Foam::liquidThickness::floorCells
+(
+    const label layers
+) const
+{
+    if (!floorCells_.valid())
+    {
+        vector g(Zero);
+        if (mesh_.foundObject<uniformDimensionedVectorField>("g"))
+        {
+            g = mesh_.lookupObject<uniformDimensionedVectorField>("g")
+                .value();
+        }
+        else
+        {
+            g = uniformDimensionedVectorField
+            (
+                IOobject
+                (
+                    "g",
+                    mesh_.time().constant(),
+                    mesh_,
+                    IOobject::MUST_READ,
+                    IOobject::NO_WRITE,
+                    false
+                )
+            ).value();
+        }
+        const vector gHat(g/max(mag(g), VSMALL));
+
+        floorCells_.reset(new boolList(mesh_.nCells(), false));
+        boolList& floor = *floorCells_;
+
+        for (const polyPatch& pp : mesh_.boundaryMesh())
+        {
+            if (isA<wallPolyPatch>(pp))
+            {
+                const vectorField n(pp.faceNormals());
+                forAll(pp, facei)
+                {
+                    if ((n[facei] & gHat) > 0.5)
+                    {
+                        floor[pp.faceCells()[facei]] = true;
+                    }
+                }
+            }
+        }
+
+        grow(floor, layers);
+    }
+    return *floorCells_;
 }
 
 

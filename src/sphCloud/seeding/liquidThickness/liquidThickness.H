@@ -18,10 +18,13 @@ Class
 
 Description
     Tells which cells hold liquid that the grid resolves: a cell is
-    resolved when a full cell (alpha > alphaFull) lies within the given
-    number of layers of point neighbours (the cell itself is layer 0).
-    Liquid with no full cell that near is thinner than about 2 layers + 1
-    cells: a sheet, a ligament or a drop the grid smears.
+    resolved when deep liquid lies within the given number of layers of
+    point neighbours (the cell itself is layer 0).  Deep liquid is the
+    full region (alpha > alphaFull) eroded 'erosion' times: a full cell
+    stays when all its point neighbours are full.  So a sheet one or two
+    full cells thick has no deep liquid and counts as thin, as does
+    smeared liquid with no full cell near: a sheet, a ligament or a drop
+    the grid cannot carry.  With erosion 0 any full cell is deep.
 
     bench/splashStudy/diagnose.py measured this test against the liquid
     that a twice finer grid holds in structures thinner than two base
@@ -65,8 +68,11 @@ class liquidThickness
         //- Alpha above which a cell is full
         const scalar alphaFull_;
 
-        //- Layers of point neighbours searched for a full cell
+        //- Layers of point neighbours searched for deep liquid
         const label layers_;
+
+        //- Erosions of the full region that leave the deep liquid
+        const label erosion_;
 
         //- Cells within the given layers of a cell with a wall face
         //  (made on first use)
@@ -75,17 +81,23 @@ class liquidThickness
         //- The layers of wallCells_
         mutable label wallLayers_;
 
+        //- Cells within the given layers of a cell with a floor face
+        //  (made on first use)
+        mutable autoPtr<boolList> floorCells_;
+
 
 public:
 
     // Constructors
 
-        //- Construct from the mesh, the full-cell alpha and the layers
+        //- Construct from the mesh, the full-cell alpha, the layers and
+        //  the erosions
         liquidThickness
         (
             const fvMesh& mesh,
             const scalar alphaFull,
-            const label layers
+            const label layers,
+            const label erosion
         );
 
 
@@ -101,11 +113,20 @@ public:
             return layers_;
         }
 
+        label erosion() const
+        {
+            return erosion_;
+        }
+
         //- Add to the marked cells their point neighbours, layers times.
         //  Collective in parallel.
         void grow(boolList& marked, const label layers) const;
 
-        //- Per cell: is there a full cell within layers() point-neighbour
+        //- Keep of the marked cells those whose point neighbours are all
+        //  marked, layers times.  Collective in parallel.
+        void shrink(boolList& marked, const label layers) const;
+
+        //- Per cell: is there deep liquid within layers() point-neighbour
         //  layers?  Collective in parallel.
         boolList resolved(const scalarField& alpha) const;
 
@@ -113,6 +134,12 @@ public:
         //  cell with a face on a wall patch (0: has such a face)?
         //  Collective in parallel on first use.
         const boolList& wallCells(const label wallLayers = 0) const;
+
+        //- Per cell: is it within layers point-neighbour layers of a cell
+        //  with a floor face: a face of a wall patch whose outward normal
+        //  lies within 60 degrees of gravity (g read from constant/g, the
+        //  registered g if there is one).  Made on first use, collective.
+        const boolList& floorCells(const label layers) const;
 };
 
 

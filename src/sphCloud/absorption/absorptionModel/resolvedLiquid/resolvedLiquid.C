@@ -40,6 +40,8 @@ Foam::absorptionModels::resolvedLiquid::resolvedLiquid
     absorptionModel(typeName, subModels, mesh),
     alphaAbsorb_(0.5),
     airborneAlpha_(0.5),
+    wallLayers_(1),
+    wallAlphaAbsorb_(0),
     minAge_(0),
     returnMomentum_(true),
     thickness_(),
@@ -53,8 +55,8 @@ Foam::absorptionModels::resolvedLiquid::resolvedLiquid
 
     const wordList valid
     ({
-        "alphaAbsorb", "alphaFull", "layers", "airborneAlpha", "minAge",
-        "returnMomentum"
+        "alphaAbsorb", "alphaFull", "layers", "erosion", "wallLayers",
+        "wallAlphaAbsorb", "airborneAlpha", "minAge", "returnMomentum"
     });
     for (const entry& e : dict)
     {
@@ -91,12 +93,36 @@ Foam::absorptionModels::resolvedLiquid::resolvedLiquid
             << "Entry 'alphaFull' = " << alphaFull
             << " must lie in (0, 1]" << exit(FatalIOError);
     }
-    const label layers = dict.getOrDefault<label>("layers", 1);
+    const label layers = dict.getOrDefault<label>("layers", 3);
+    const label erosion = dict.getOrDefault<label>("erosion", 1);
+    if (erosion < 0 || erosion > 10)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'erosion' = " << erosion << " must lie in [0, 10]"
+            << exit(FatalIOError);
+    }
     if (layers < 0 || layers > 10)
     {
         FatalIOErrorInFunction(dict)
             << "Entry 'layers' = " << layers << " must lie in [0, 10]"
             << exit(FatalIOError);
+    }
+
+    wallLayers_ = dict.getOrDefault<label>("wallLayers", wallLayers_);
+    if (wallLayers_ < -1 || wallLayers_ > 10)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'wallLayers' = " << wallLayers_
+            << " must lie in [-1, 10] (-1: no wall rule)"
+            << exit(FatalIOError);
+    }
+    wallAlphaAbsorb_ =
+        dict.getOrDefault<scalar>("wallAlphaAbsorb", wallAlphaAbsorb_);
+    if (!(wallAlphaAbsorb_ >= 0 && wallAlphaAbsorb_ < 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'wallAlphaAbsorb' = " << wallAlphaAbsorb_
+            << " must lie in [0, 1)" << exit(FatalIOError);
     }
 
     minAge_ = dict.getOrDefault<scalar>("minAge", minAge_);
@@ -110,7 +136,7 @@ Foam::absorptionModels::resolvedLiquid::resolvedLiquid
     returnMomentum_ =
         dict.getOrDefault<bool>("returnMomentum", returnMomentum_);
 
-    thickness_.reset(new liquidThickness(mesh, alphaFull, layers));
+    thickness_.reset(new liquidThickness(mesh, alphaFull, layers, erosion));
 }
 
 
@@ -150,8 +176,27 @@ Foam::label Foam::absorptionModels::resolvedLiquid::absorb
     }
     const scalarField& full = tfull();
 
-    // Resolved by the grid's own liquid (not counting bodies as liquid)
-    const boolList resolved(thickness_->resolved(alpha0));
+    // The liquid a cell holds, the particles' included: a puddle of
+    // particles that fills cells is liquid the grid can carry
+    scalarField alphaEff(alpha0);
+    {
+        const scalarField& V = mesh_.V();
+        for (const sphParcel& p : cloud)
+        {
+            alphaEff[p.cell()] += p.volume()/V[p.cell()];
+        }
+        alphaEff = min(alphaEff, scalar(1));
+    }
+
+    // Resolved: deep liquid near (not counting bodies as liquid)
+    const boolList resolved(thickness_->resolved(alphaEff));
+
+    // The floor band (collective on first use; none with wallLayers -1)
+    const boolList noWall;
+    const boolList& wall =
+    (
+        wallLayers_ >= 0 ? thickness_->floorCells(wallLayers_) : noWall
+    );
 
     const scalar tol = 1 - 1e-9;
 
@@ -165,16 +210,21 @@ Foam::label Foam::absorptionModels::resolvedLiquid::absorb
         const label celli = p.cell();
         const scalar a = alpha0[celli];
 
+        // In the grid's gas: airborne (but a particle in gas may still be
+        // in liquid the particles make, or on a floor)
         if (a < airborneAlpha_)
         {
             p.setAirborne(true);
-            continue;
         }
+
+        const bool inResolved =
+            alphaEff[celli] > alphaAbsorb_ && resolved[celli];
+        const bool inWallFilm =
+            wall.size() && wall[celli] && a >= wallAlphaAbsorb_;
 
         if
         (
-            a > alphaAbsorb_
-         && resolved[celli]
+            (inResolved || inWallFilm)
          && (p.airborne() || p.age() >= tol*minAge_)
         )
         {

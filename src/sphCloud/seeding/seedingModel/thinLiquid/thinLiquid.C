@@ -58,7 +58,8 @@ Foam::seedingModels::thinLiquid::thinLiquid
 
     const wordList valid
     ({
-        "particleSpacing", "alphaFull", "layers", "alphaMin", "alphaMax",
+        "particleSpacing", "alphaFull", "layers", "erosion", "alphaMin",
+        "alphaMax",
         "outwardOnly", "wallCells", "wallLayers", "seedFraction",
         "maxParticlesPerCell"
     });
@@ -85,6 +86,13 @@ Foam::seedingModels::thinLiquid::thinLiquid
 
     const scalar alphaFull = dict.getOrDefault<scalar>("alphaFull", 0.9);
     const label layers = dict.getOrDefault<label>("layers", 1);
+    const label erosion = dict.getOrDefault<label>("erosion", 0);
+    if (erosion < 0 || erosion > 10)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'erosion' = " << erosion << " must lie in [0, 10]"
+            << exit(FatalIOError);
+    }
 
     alphaMin_ = dict.getOrDefault<scalar>("alphaMin", alphaMin_);
     alphaMax_ = dict.getOrDefault<scalar>("alphaMax", alphaMax_);
@@ -135,7 +143,7 @@ Foam::seedingModels::thinLiquid::thinLiquid
             << " must be at least 1" << exit(FatalIOError);
     }
 
-    thickness_.reset(new liquidThickness(mesh, alphaFull, layers));
+    thickness_.reset(new liquidThickness(mesh, alphaFull, layers, erosion));
 }
 
 

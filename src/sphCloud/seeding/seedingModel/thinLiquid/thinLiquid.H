@@ -20,7 +20,8 @@ Description
     Seeds SPH particles where the liquid is thinner than the grid resolves:
     surface cells (alphaMin < alpha < alphaMax) with no full cell
     (alpha > alphaFull) within 'layers' layers of point neighbours
-    (liquidThickness), optionally only where the liquid moves out of the
+    (liquidThickness; with erosion > 0, no deep liquid, full cells whose
+    point neighbours are all full, instead), optionally only where the liquid moves out of the
     liquid (outwardOnly: u.n > 0, n = -grad(alpha)/|grad(alpha)|) and
     away from walls (wallCells false: a cell with a wall face, and its
     point neighbours to wallLayers layers, does not seed; liquid that
@@ -30,7 +31,11 @@ Description
     Unlike eq. 1 of the report (underResolvedCell) the test does not look
     at the speed: a well-resolved body of liquid falling fast has full
     cells inside and is left to the grid; a thin crown sheet rising slowly
-    is taken.  bench/splashStudy/diagnose.py chose it (doc/splash-accuracy.md).
+    is taken.  bench/splashStudy/diagnose.py chose it
+    (doc/splash-accuracy.md).  With erosion 1 and layers 3 a sheet held as
+    a row of full cells counts as thin too; it scored better in the 2D
+    diagnosis but converted four times as much of the 3D splash and made
+    it worse (doc/splash-accuracy.md).
 
     A selected cell converts whole (seedFraction 1 by default): its liquid
     alpha*V is split into n = round(seedFraction*alpha*V/v) particles of
@@ -53,7 +58,8 @@ Usage
         {
             particleSpacing 0.5;    // particle size / cell size, (0, 1]
             alphaFull       0.9;    // a full cell
-            layers          1;      // point-neighbour layers searched
+            erosion         0;      // > 0: look for deep liquid instead
+            layers          1;      // layers searched for a full cell
             alphaMin        0.01;
             alphaMax        0.99;
             outwardOnly     true;
@@ -69,6 +75,7 @@ Usage
         Property        | Description                     | Required | Default
         particleSpacing | particle size / cell size       | no  | 0.5
         alphaFull       | alpha of a full cell            | no  | 0.9
+        erosion         | erosions of the full region     | no  | 0
         layers          | layers searched for a full cell | no  | 1
         alphaMin        | lower alpha of a surface cell   | no  | 0.01
         alphaMax        | upper alpha of a surface cell   | no  | 0.99
