@@ -16,6 +16,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "seedingModel.H"
+#include "plicReconstruction.H"
 #include "Time.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -40,6 +41,92 @@ Foam::seedingModel::seedingModel
     coeffs_(subModels.subOrEmptyDict(modelType + "Coeffs")),
     bodies_(nullptr)
 {}
+
+
+// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
+
+Foam::vector Foam::seedingModel::seedNormal
+(
+    const label celli,
+    const vector& gradAlpha,
+    const vector& U,
+    const bool outwardOnly
+) const
+{
+    const vector nOut = plicReconstruction::youngsNormal(gradAlpha);
+
+    if
+    (
+        mag(nOut) == 0
+     || (bodies_ && bodies_->covered(celli))
+     || (outwardOnly && (U & nOut) <= 0)
+    )
+    {
+        return Zero;
+    }
+    return nOut;
+}
+
+
+Foam::scalar Foam::seedingModel::seedCell
+(
+    const label celli,
+    const vector& nOut,
+    const scalar alpha,
+    const label n,
+    const scalar vp,
+    const scalar rho,
+    const interpolationCellPoint<vector>& UInterp,
+    const scalar quantum,
+    IDLList<sphParcel>& particles,
+    label& nMade
+) const
+{
+    const plicReconstruction plic(mesh_, celli, nOut, alpha);
+
+    // Seed and origin ids from the cell centre and the time index: the
+    // same particles in any decomposition
+    const label seed = plicReconstruction::randomSeed
+    (
+        mesh_.cellCentres()[celli],
+        quantum,
+        mesh_.time().timeIndex()
+    );
+    Random rnd(seed);
+
+    const List<point> pts = plic.samplePoints(n, rnd);
+
+    scalar taken = 0;
+    nMade = 0;
+    forAll(pts, k)
+    {
+        // A body is a wall: no particle inside it (its liquid stays)
+        if (bodies_ && bodies_->inside(pts[k]))
+        {
+            continue;
+        }
+
+        // The tracking decomposition may place a point of a warped cell
+        // in a neighbour: the liquid is still taken from celli
+        particles.append
+        (
+            new sphParcel
+            (
+                mesh_,
+                pts[k],
+                celli,
+                UInterp.interpolate(pts[k], celli),
+                vp,
+                rho,
+                plicReconstruction::randomSeed(seed, k)
+            )
+        );
+        taken += vp;
+        ++nMade;
+    }
+
+    return taken;
+}
 
 
 // * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //

@@ -58,6 +58,7 @@ SourceFiles
 #include "IDLList.H"
 #include "sphParcel.H"
 #include "sphBodyInteractionModel.H"
+#include "interpolationCellPoint.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -82,6 +83,40 @@ protected:
 
         //- The moving bodies (nullptr: none)
         const sphBodyInteractionModel* bodies_;
+
+
+    // Protected Member Functions
+
+        //- The outward interface normal of a candidate cell (Youngs), or
+        //  zero if the cell must not seed: no normal, a body covers its
+        //  centre, or (outwardOnly) its liquid does not move outward
+        vector seedNormal
+        (
+            const label celli,
+            const vector& gradAlpha,
+            const vector& U,
+            const bool outwardOnly
+        ) const;
+
+        //- Seed n particles of volume vp below the PLIC plane (outward
+        //  normal nOut) of cell celli, at random but reproducibly (the
+        //  seed from the cell centre and the time index), each with the
+        //  velocity interpolated at its position and density rho; points
+        //  inside a body are dropped (their liquid stays).  Appends the
+        //  particles and returns the volume they carry; nMade counts them.
+        scalar seedCell
+        (
+            const label celli,
+            const vector& nOut,
+            const scalar alpha,
+            const label n,
+            const scalar vp,
+            const scalar rho,
+            const interpolationCellPoint<vector>& UInterp,
+            const scalar quantum,
+            IDLList<sphParcel>& particles,
+            label& nMade
+        ) const;
 
 
 public:

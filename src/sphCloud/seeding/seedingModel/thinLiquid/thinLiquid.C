@@ -231,21 +231,14 @@ Foam::label Foam::seedingModels::thinLiquid::seed
     const volVectorField gradAlpha(fvc::grad(alpha));
     const interpolationCellPoint<vector> UInterp(U);
     const scalar quantum = plicReconstruction::positionQuantum(mesh_);
-    const label timeIndex = mesh_.time().timeIndex();
 
     label nNew = 0;
 
     for (const label celli : candidates)
     {
         const vector nOut =
-            plicReconstruction::youngsNormal(gradAlpha[celli]);
-
-        if
-        (
-            mag(nOut) == 0
-         || (bodies_ && bodies_->covered(celli))
-         || (outwardOnly_ && (U[celli] & nOut) <= 0)
-        )
+            seedNormal(celli, gradAlpha[celli], U[celli], outwardOnly_);
+        if (mag(nOut) == 0)
         {
             continue;
         }
@@ -260,46 +253,13 @@ Foam::label Foam::seedingModels::thinLiquid::seed
         {
             continue;
         }
-        const scalar vp = available/n;
 
-        const plicReconstruction plic(mesh_, celli, nOut, alpha[celli]);
-
-        const label seed = plicReconstruction::randomSeed
-        (
-            mesh_.cellCentres()[celli],
-            quantum,
-            timeIndex
-        );
-        Random rnd(seed);
-
-        const List<point> pts = plic.samplePoints(n, rnd);
-
-        scalar taken = 0;
         label nMade = 0;
-        forAll(pts, k)
-        {
-            // A body is a wall: no particle inside it (its liquid stays)
-            if (bodies_ && bodies_->inside(pts[k]))
-            {
-                continue;
-            }
-
-            particles.append
-            (
-                new sphParcel
-                (
-                    mesh_,
-                    pts[k],
-                    celli,
-                    UInterp.interpolate(pts[k], celli),
-                    vp,
-                    rho,
-                    plicReconstruction::randomSeed(seed, k)
-                )
-            );
-            taken += vp;
-            ++nMade;
-        }
+        const scalar taken = seedCell
+        (
+            celli, nOut, alpha[celli], n, available/n, rho, UInterp,
+            quantum, particles, nMade
+        );
 
         // Exactly what the particles carry (n*vp differs from alpha*V by
         // round-off only; the ledger stays closed)

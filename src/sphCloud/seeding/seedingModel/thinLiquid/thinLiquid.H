@@ -21,8 +21,9 @@ Description
     surface cells (alphaMin < alpha < alphaMax) with no full cell
     (alpha > alphaFull) within 'layers' layers of point neighbours
     (liquidThickness; with erosion > 0, no deep liquid, full cells whose
-    point neighbours are all full, instead), optionally only where the liquid moves out of the
-    liquid (outwardOnly: u.n > 0, n = -grad(alpha)/|grad(alpha)|) and
+    point neighbours are all full, instead), optionally only where the
+    liquid moves out of the liquid (outwardOnly: u.n > 0,
+    n = -grad(alpha)/|grad(alpha)|) and
     away from walls (wallCells false: a cell with a wall face, and its
     point neighbours to wallLayers layers, does not seed; liquid that
     runs along a wall, a dam break's surge front on the floor or a film

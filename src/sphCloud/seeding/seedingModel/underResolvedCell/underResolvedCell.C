@@ -248,7 +248,6 @@ Foam::label Foam::seedingModels::underResolvedCell::seed
     dV = 0;
 
     const scalar dt = mesh_.time().deltaTValue();
-    const label timeIndex = mesh_.time().timeIndex();
 
     // A cheap scan first: the cells that meet eq. 1 by their alpha and
     // velocity alone.  The alpha gradient and the point interpolation of U
@@ -279,14 +278,8 @@ Foam::label Foam::seedingModels::underResolvedCell::seed
     for (const label celli : candidates)
     {
         const vector nOut =
-            plicReconstruction::youngsNormal(gradAlpha[celli]);
-
-        if
-        (
-            mag(nOut) == 0
-         || (bodies_ && bodies_->covered(celli))
-         || (outwardOnly_ && (U[celli] & nOut) <= 0)
-        )
+            seedNormal(celli, gradAlpha[celli], U[celli], outwardOnly_);
+        if (mag(nOut) == 0)
         {
             continue;
         }
@@ -306,47 +299,12 @@ Foam::label Foam::seedingModels::underResolvedCell::seed
             continue;
         }
 
-        const plicReconstruction plic(mesh_, celli, nOut, alpha[celli]);
-
-        // Seed and origin ids from the cell centre and the time index: the
-        // same particles in any decomposition
-        const label seed = plicReconstruction::randomSeed
-        (
-            mesh_.cellCentres()[celli],
-            quantum,
-            timeIndex
-        );
-        Random rnd(seed);
-
-        const List<point> pts = plic.samplePoints(n, rnd);
-
-        scalar taken = 0;
         label nMade = 0;
-        forAll(pts, k)
-        {
-            // A body is a wall: no particle inside it (its liquid stays)
-            if (bodies_ && bodies_->inside(pts[k]))
-            {
-                continue;
-            }
-
-            sphParcel* p = new sphParcel
-            (
-                mesh_,
-                pts[k],
-                celli,
-                UInterp.interpolate(pts[k], celli),
-                vp,
-                rho,
-                plicReconstruction::randomSeed(seed, k)
-            );
-
-            // The tracking decomposition may place a point of a warped
-            // cell in a neighbour: the liquid is still taken from celli
-            particles.append(p);
-            taken += vp;
-            ++nMade;
-        }
+        const scalar taken = seedCell
+        (
+            celli, nOut, alpha[celli], n, vp, rho, UInterp, quantum,
+            particles, nMade
+        );
 
         dV[celli] = taken;
         nNew += nMade;
