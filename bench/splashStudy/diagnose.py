@@ -202,6 +202,16 @@ def criteria(alpha, U, dt, dx):
             deep, structure=np.ones((2 * k + 1, 2 * k + 1), dtype=bool))
         out[f"no deep cell within {k}, outward, off walls"] = \
             surface & ~near_deep & outward & ~wall
+    # A second layer grown only through liquid (alpha > 0.5) next to a
+    # full cell: the outer cells of a smeared but resolved surface
+    near1 = ndimage.binary_dilation(full, structure=EIGHT)
+    mid = near1 & (alpha > 0.5)
+    near2 = near1 | ndimage.binary_dilation(mid, structure=EIGHT)
+    out["no full within 1 nor through liquid within 2, outward, off walls"] \
+        = surface & ~near2 & outward & ~wall
+    out["no full within 1 nor deep within 3, outward, off walls"] = \
+        out["no full within 1, outward, off walls"] & \
+        ~ndimage.binary_dilation(deep, structure=np.ones((7, 7), dtype=bool))
     for lo in (0.05, 0.1, 0.2):
         out[f"no full within 1, outward, off walls, alpha > {lo}"] = \
             out["no full within 1, outward, off walls"] & (alpha > lo)

@@ -49,7 +49,8 @@ Foam::seedingModels::thinLiquid::thinLiquid
     wallLayers_(1),
     seedFraction_(1),
     maxParticlesPerCell_(1000),
-    thickness_()
+    thickness_(),
+    deep_()
 {
     // Errors name the file and line: the coefficients of subModels itself
     const dictionary* dictPtr =
@@ -58,8 +59,8 @@ Foam::seedingModels::thinLiquid::thinLiquid
 
     const wordList valid
     ({
-        "particleSpacing", "alphaFull", "layers", "erosion", "alphaMin",
-        "alphaMax",
+        "particleSpacing", "alphaFull", "layers", "erosion", "deepLayers",
+        "alphaMin", "alphaMax",
         "outwardOnly", "wallCells", "wallLayers", "seedFraction",
         "maxParticlesPerCell"
     });
@@ -144,6 +145,19 @@ Foam::seedingModels::thinLiquid::thinLiquid
     }
 
     thickness_.reset(new liquidThickness(mesh, alphaFull, layers, erosion));
+
+    const label deepLayers = dict.getOrDefault<label>("deepLayers", 3);
+    if (deepLayers < 0 || deepLayers > 10)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'deepLayers' = " << deepLayers
+            << " must lie in [0, 10] (0: no deep-liquid test)"
+            << exit(FatalIOError);
+    }
+    if (deepLayers > 0)
+    {
+        deep_.reset(new liquidThickness(mesh, alphaFull, deepLayers, 1));
+    }
 }
 
 
@@ -181,7 +195,15 @@ Foam::boolList Foam::seedingModels::thinLiquid::thinCells
         return thin;
     }
 
-    const boolList resolved(thickness_->resolved(alpha));
+    boolList resolved(thickness_->resolved(alpha));
+    if (deep_.valid())
+    {
+        const boolList nearDeep(deep_->resolved(alpha));
+        forAll(resolved, celli)
+        {
+            resolved[celli] = resolved[celli] || nearDeep[celli];
+        }
+    }
     // Collective on first use: made by all processors here
     const boolList& wall = thickness_->wallCells(wallLayers_);
 

@@ -21,7 +21,13 @@ Description
     surface cells (alphaMin < alpha < alphaMax) with no full cell
     (alpha > alphaFull) within 'layers' layers of point neighbours
     (liquidThickness; with erosion > 0, no deep liquid, full cells whose
-    point neighbours are all full, instead), optionally only where the
+    point neighbours are all full, instead), and no deep liquid (full
+    cells whose point neighbours are all full) within deepLayers layers:
+    the outer cells of a smeared but resolved surface (alpha 0.1 next to
+    0.6 next to the bulk) have no full cell among their neighbours but
+    the bulk two cells away; without the second test a sloshing tank's
+    surface seeded 184 particles in 1 s and its wall heights moved by
+    0.8 %.  Optionally only where the
     liquid moves out of the liquid (outwardOnly: u.n > 0,
     n = -grad(alpha)/|grad(alpha)|) and
     away from walls (wallCells false: a cell with a wall face, and its
@@ -64,6 +70,7 @@ Usage
             alphaMin        0.01;
             alphaMax        0.99;
             outwardOnly     true;
+            deepLayers      3;      // nor near deep liquid (0: off)
             wallCells       false;
             wallLayers      1;      // and not their neighbours
             seedFraction    1;
@@ -78,6 +85,7 @@ Usage
         alphaFull       | alpha of a full cell            | no  | 0.9
         erosion         | erosions of the full region     | no  | 0
         layers          | layers searched for a full cell | no  | 1
+        deepLayers      | layers searched for deep liquid | no  | 3
         alphaMin        | lower alpha of a surface cell   | no  | 0.01
         alphaMax        | upper alpha of a surface cell   | no  | 0.99
         outwardOnly     | only where u.n > 0              | no  | true
@@ -139,6 +147,10 @@ class thinLiquid
 
         //- The thickness test
         autoPtr<liquidThickness> thickness_;
+
+        //- The deep-liquid test (none if deepLayers is 0): no seeding
+        //  within deepLayers of full cells whose neighbours are all full
+        autoPtr<liquidThickness> deep_;
 
 
 public:
