@@ -198,9 +198,11 @@ def test_calm_pool_seeds_nothing(tmp_path, half_row):
 def test_calm_pool_half_row_seeds_without_neighbour_search(tmp_path):
     """The control of the test above: the half-full row is a row of
     surface cells, and only the full cells below it keep it from seeding
-    (layers 0 looks at the cell alone).  Measured: 75 particles, where the
-    spurious currents of the calm pool point outward."""
-    case = calm_pool(tmp_path / "pool", True, thin_coeffs(layers=0))
+    (layers 0 looks at the cell alone, deepLayers 0 turns the deep-liquid
+    test off).  Measured: 75 particles, where the spurious currents of the
+    calm pool point outward."""
+    case = calm_pool(tmp_path / "pool", True,
+                     thin_coeffs(layers=0, deepLayers=0))
     out = run_solver(case)
     assert sum(s[2] for s in cloud_steps(out)) > 10
     assert np.abs(ledger(case)["drift"]).max() < 1e-10
@@ -373,12 +375,11 @@ def test_falling_ball_two_layers_seed_nothing(falling_ball):
     assert sum(s[2] for s in cloud_steps(out)) == 0
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="measured: the default thinLiquid (layers 1, alphaFull 0.9) "
-    "seeds 4 particles from the falling ball's leading edge at "
-    "t = 0.0052 s (alpha 0.14 under 0.85: no full cell within one layer)")
 def test_falling_ball_default_seeds_nothing(falling_ball):
+    """The default seeds nothing from a ball the grid resolves.  With one
+    layer of full-cell search alone it took 4 particles from the ball's
+    smeared leading edge (alpha 0.14 under 0.85); the deep-liquid test
+    (deepLayers 3) leaves that edge to the grid."""
     _, out = falling_ball["thinLiquid"]
     assert sum(s[2] for s in cloud_steps(out)) == 0
 
