@@ -27,9 +27,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from foamlib import FoamCase
+from foamlib import FoamCase, FoamFieldFile
 
-from conftest import run
+from conftest import TUTORIALS, run
 from splashcase import alpha_range, ledger, make_splash
 
 CELL = 0.2 / 40          # the case's cell size [m]
@@ -206,6 +206,60 @@ def test_calm_pool_half_row_seeds_without_neighbour_search(tmp_path):
     out = run_solver(case)
     assert sum(s[2] for s in cloud_steps(out)) > 10
     assert np.abs(ledger(case)["drift"]).max() < 1e-10
+
+
+def sloshing_tank(dest, cloud):
+    """tutorials/damBreak's tank (8a x 4a, 80 x 40 cells) with water at
+    1.5 a under a cosine surface of amplitude 0.4 a, released at rest, to
+    1 s: a slosh the grid resolves.  cloud None: interFoam's case."""
+    case = Path(dest)
+    shutil.copytree(TUTORIALS / "damBreak", case)
+    shutil.copytree(case / "0.orig", case / "0")
+    control = FoamCase(case).control_dict
+    control["endTime"] = 1.0
+    control["writeInterval"] = 0.05
+    run(["blockMesh"], case)
+    a, nx, ny, sub = 0.05715, 80, 40, 16
+    s = (np.arange(sub) + 0.5) / sub
+    x = (np.arange(nx)[:, None] + s[None, :]).ravel() * 8 * a / nx
+    y = (np.arange(ny)[:, None] + s[None, :]).ravel() * 4 * a / ny
+    X, Y = np.meshgrid(x, y)
+    wet = Y < 1.5 * a + 0.4 * a * np.cos(np.pi * X / (8 * a))
+    FoamFieldFile(case / "0" / "alpha.water").internal_field = \
+        wet.reshape(ny, sub, nx, sub).mean(axis=(1, 3)).ravel()
+    if cloud is not None:
+        default_cloud(case, cloud)
+    return case
+
+
+def wall_heights(case):
+    """{time: (liquid height at the left wall, at the right wall)}."""
+    out = {}
+    for step in FoamCase(case):
+        alpha = np.asarray(step["alpha.water"].internal_field, dtype=float)
+        if alpha.ndim == 0:
+            continue
+        alpha = alpha.reshape(40, 80)
+        out[round(step.time, 6)] = (alpha[:, 0].sum(), alpha[:, -1].sum())
+    return out
+
+
+def test_sloshing_tank_untouched(tmp_path):
+    """A sloshing tank with the default cloud: nothing seeded and the wall
+    heights interFoam's to 1e-3 (measured 6.6e-6).  With the one-layer
+    full-cell test alone (deepLayers 0) it seeded 184 particles from the
+    smeared surface's outer cells and moved the heights by 0.84 %."""
+    stock = sloshing_tank(tmp_path / "interFoam", None)
+    run(["interFoam"], stock)
+    hybrid = sloshing_tank(tmp_path / "hybrid", "")
+    out = run_solver(hybrid)
+    assert sum(c[2] for c in cloud_steps(out)) == 0
+    h_s, h_h = wall_heights(stock), wall_heights(hybrid)
+    assert len(h_s) == len(h_h) == 21
+    dev = max(abs(h_h[t][k] - h_s[t][k]) / h_s[t][k]
+              for t in h_s for k in (0, 1))
+    print(f"sloshing: wall heights within {dev:.2g} of interFoam's")
+    assert dev < 1e-3
 
 
 # ---------------------------------------------------------------------------
