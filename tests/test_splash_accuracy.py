@@ -8,9 +8,9 @@ The claim tested is the one the default earned in doc/splash-accuracy.md:
 the particles keep the crown's tips that the base grid smears, so the
 highest liquid point is much closer to the reference's; and the liquid
 above the level, where the base grid's bulk dominates, is no further from
-it than a small margin.  Measured here: highest point 0.359 r against
-interFoam's 0.991 r, above the level 0.043 A against 0.032 A (to 0.08 s in
-doc/splash-accuracy.md: 0.32 r against 1.31 r).  The former default, eq. 1
+it than a small margin.  Measured here: highest point 0.344 r against
+interFoam's 0.991 r, above the level 0.047 A against 0.032 A (to 0.08 s in
+doc/splash-accuracy.md: 0.285 r against 1.306 r).  The former default, eq. 1
 with gamma 0.25, made 0.74 r against 1.31 r there (ratio 0.56; this test
 asks for 0.5)."""
 
