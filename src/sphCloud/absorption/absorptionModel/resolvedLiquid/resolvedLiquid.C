@@ -188,8 +188,23 @@ Foam::label Foam::absorptionModels::resolvedLiquid::absorb
         alphaEff = min(alphaEff, scalar(1));
     }
 
-    // Resolved: deep liquid near (not counting bodies as liquid)
-    const boolList resolved(thickness_->resolved(alphaEff));
+    // Resolved: deep liquid near (not counting bodies as liquid); the
+    // passes over the mesh only when some particle is in liquid
+    bool anyInLiquid = false;
+    for (const sphParcel& p : cloud)
+    {
+        if (alphaEff[p.cell()] > alphaAbsorb_)
+        {
+            anyInLiquid = true;
+            break;
+        }
+    }
+    const boolList resolved
+    (
+        returnReduce(anyInLiquid, orOp<bool>())
+      ? thickness_->resolved(alphaEff)
+      : boolList(alpha0.size(), false)
+    );
 
     // The floor band (collective on first use; none with wallLayers -1)
     const boolList noWall;

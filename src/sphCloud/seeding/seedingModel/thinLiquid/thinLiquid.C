@@ -195,18 +195,12 @@ Foam::boolList Foam::seedingModels::thinLiquid::thinCells
         return thin;
     }
 
-    boolList resolved(thickness_->resolved(alpha));
-    if (deep_.valid())
-    {
-        const boolList nearDeep(deep_->resolved(alpha));
-        forAll(resolved, celli)
-        {
-            resolved[celli] = resolved[celli] || nearDeep[celli];
-        }
-    }
     // Collective on first use: made by all processors here
     const boolList& wall = thickness_->wallCells(wallLayers_);
 
+    const boolList resolved(thickness_->resolved(alpha));
+
+    bool anyThin = false;
     forAll(alpha, celli)
     {
         thin[celli] =
@@ -214,6 +208,18 @@ Foam::boolList Foam::seedingModels::thinLiquid::thinCells
          && alpha[celli] < alphaMax_
          && !resolved[celli]
          && (wallCells_ || !wall[celli]);
+        anyThin = anyThin || thin[celli];
+    }
+
+    // The deep-liquid test (four passes over the mesh) only where the
+    // first one left cells: a sharp, resolved surface pays for one pass
+    if (deep_.valid() && returnReduce(anyThin, orOp<bool>()))
+    {
+        const boolList nearDeep(deep_->resolved(alpha));
+        forAll(thin, celli)
+        {
+            thin[celli] = thin[celli] && !nearDeep[celli];
+        }
     }
 
     return thin;
