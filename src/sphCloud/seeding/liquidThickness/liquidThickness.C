@@ -34,9 +34,69 @@ Foam::liquidThickness::liquidThickness
     layers_(layers),
     erosion_(erosion),
     wallCells_(),
-    wallLayers_(0),
-    floorCells_()
+    wallLayers_(-1),
+    floorCells_(),
+    floorLayers_(-1)
 {}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::autoPtr<Foam::boolList> Foam::liquidThickness::wallBand
+(
+    const vector& gHat,
+    const scalar minCos,
+    const label layers
+) const
+{
+    autoPtr<boolList> bandPtr(new boolList(mesh_.nCells(), false));
+    boolList& band = *bandPtr;
+
+    for (const polyPatch& pp : mesh_.boundaryMesh())
+    {
+        if (isA<wallPolyPatch>(pp))
+        {
+            const vectorField n(pp.faceNormals());
+            forAll(pp, facei)
+            {
+                if ((n[facei] & gHat) > minCos)
+                {
+                    band[pp.faceCells()[facei]] = true;
+                }
+            }
+        }
+    }
+
+    grow(band, layers);
+
+    return bandPtr;
+}
+
+
+Foam::vector Foam::liquidThickness::gravityDirection() const
+{
+    vector g(Zero);
+    if (mesh_.foundObject<uniformDimensionedVectorField>("g"))
+    {
+        g = mesh_.lookupObject<uniformDimensionedVectorField>("g").value();
+    }
+    else
+    {
+        g = uniformDimensionedVectorField
+        (
+            IOobject
+            (
+                "g",
+                mesh_.time().constant(),
+                mesh_,
+                IOobject::MUST_READ,
+                IOobject::NO_WRITE,
+                false
+            )
+        ).value();
+    }
+    return g/max(mag(g), VSMALL);
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -92,41 +152,18 @@ void Foam::liquidThickness::shrink
     const label layers
 ) const
 {
-    const labelListList& cellPoints = mesh_.cellPoints();
-    const labelListList& pointCells = mesh_.pointCells();
-
-    for (label layer = 0; layer < layers; ++layer)
+    if (layers < 1)
     {
-        boolList allAtPoint(mesh_.nPoints(), true);
-        forAll(pointCells, pointi)
-        {
-            for (const label celli : pointCells[pointi])
-            {
-                if (!marked[celli])
-                {
-                    allAtPoint[pointi] = false;
-                    break;
-                }
-            }
-        }
-
-        syncTools::syncPointList(mesh_, allAtPoint, andEqOp<bool>(), true);
-
-        forAll(cellPoints, celli)
-        {
-            if (!marked[celli])
-            {
-                continue;
-            }
-            for (const label pointi : cellPoints[celli])
-            {
-                if (!allAtPoint[pointi])
-                {
-                    marked[celli] = false;
-                    break;
-                }
-            }
-        }
+        return;
+    }
+    for (bool& m : marked)
+    {
+        m = !m;
+    }
+    grow(marked, layers);
+    for (bool& m : marked)
+    {
+        m = !m;
     }
 }
 
@@ -156,22 +193,8 @@ const Foam::boolList& Foam::liquidThickness::wallCells
 {
     if (!wallCells_.valid() || wallLayers != wallLayers_)
     {
-        wallCells_.reset(new boolList(mesh_.nCells(), false));
+        wallCells_ = wallBand(Zero, -2, wallLayers);
         wallLayers_ = wallLayers;
-        boolList& wall = *wallCells_;
-
-        for (const polyPatch& pp : mesh_.boundaryMesh())
-        {
-            if (isA<wallPolyPatch>(pp))
-            {
-                for (const label celli : pp.faceCells())
-                {
-                    wall[celli] = true;
-                }
-            }
-        }
-
-        grow(wall, wallLayers);
     }
     return *wallCells_;
 }
@@ -182,50 +205,11 @@ const Foam::boolList& Foam::liquidThickness::floorCells
     const label layers
 ) const
 {
-    if (!floorCells_.valid())
+    if (!floorCells_.valid() || layers != floorLayers_)
     {
-        vector g(Zero);
-        if (mesh_.foundObject<uniformDimensionedVectorField>("g"))
-        {
-            g = mesh_.lookupObject<uniformDimensionedVectorField>("g")
-                .value();
-        }
-        else
-        {
-            g = uniformDimensionedVectorField
-            (
-                IOobject
-                (
-                    "g",
-                    mesh_.time().constant(),
-                    mesh_,
-                    IOobject::MUST_READ,
-                    IOobject::NO_WRITE,
-                    false
-                )
-            ).value();
-        }
-        const vector gHat(g/max(mag(g), VSMALL));
-
-        floorCells_.reset(new boolList(mesh_.nCells(), false));
-        boolList& floor = *floorCells_;
-
-        for (const polyPatch& pp : mesh_.boundaryMesh())
-        {
-            if (isA<wallPolyPatch>(pp))
-            {
-                const vectorField n(pp.faceNormals());
-                forAll(pp, facei)
-                {
-                    if ((n[facei] & gHat) > 0.5)
-                    {
-                        floor[pp.faceCells()[facei]] = true;
-                    }
-                }
-            }
-        }
-
-        grow(floor, layers);
+        // Within 60 degrees of gravity
+        floorCells_ = wallBand(gravityDirection(), 0.5, layers);
+        floorLayers_ = layers;
     }
     return *floorCells_;
 }

@@ -74,16 +74,30 @@ class liquidThickness
         //- Erosions of the full region that leave the deep liquid
         const label erosion_;
 
-        //- Cells within the given layers of a cell with a wall face
-        //  (made on first use)
+        //- Cells within wallLayers_ of a cell with a wall face (made on
+        //  first use, again if asked with other layers)
         mutable autoPtr<boolList> wallCells_;
-
-        //- The layers of wallCells_
         mutable label wallLayers_;
 
-        //- Cells within the given layers of a cell with a floor face
-        //  (made on first use)
+        //- Cells within floorLayers_ of a cell with a floor face
         mutable autoPtr<boolList> floorCells_;
+        mutable label floorLayers_;
+
+
+    // Private Member Functions
+
+        //- The cells with a face on a wall patch whose outward normal n
+        //  has n.gHat > minCos (all wall faces: minCos below -1), grown
+        //  by layers.  Collective.
+        autoPtr<boolList> wallBand
+        (
+            const vector& gHat,
+            const scalar minCos,
+            const label layers
+        ) const;
+
+        //- The unit vector along g (the registered g, or constant/g)
+        vector gravityDirection() const;
 
 
 public:
@@ -103,31 +117,17 @@ public:
 
     // Member Functions
 
-        scalar alphaFull() const
-        {
-            return alphaFull_;
-        }
-
-        label layers() const
-        {
-            return layers_;
-        }
-
-        label erosion() const
-        {
-            return erosion_;
-        }
-
         //- Add to the marked cells their point neighbours, layers times.
         //  Collective in parallel.
         void grow(boolList& marked, const label layers) const;
 
         //- Keep of the marked cells those whose point neighbours are all
-        //  marked, layers times.  Collective in parallel.
+        //  marked, layers times: the complement grown.  Collective in
+        //  parallel.
         void shrink(boolList& marked, const label layers) const;
 
-        //- Per cell: is there deep liquid within layers() point-neighbour
-        //  layers?  Collective in parallel.
+        //- Per cell: is there deep liquid within the layers given at
+        //  construction?  Collective in parallel.
         boolList resolved(const scalarField& alpha) const;
 
         //- Per cell: is it within wallLayers point-neighbour layers of a

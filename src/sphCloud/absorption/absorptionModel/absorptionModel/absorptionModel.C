@@ -338,6 +338,21 @@ void Foam::absorptionModel::applyVolume
 }
 
 
+Foam::tmp<Foam::scalarField> Foam::absorptionModel::fullness
+(
+    const sphCloud& cloud,
+    const scalarField& alpha0
+) const
+{
+    const sphBodyInteractionModel& bodies = cloud.bodyInteraction();
+    if (bodies.active())
+    {
+        return min(alpha0 + bodies.solidFraction(), scalar(1));
+    }
+    return tmp<scalarField>(new scalarField(alpha0));
+}
+
+
 Foam::boolList Foam::absorptionModel::giveBack
 (
     sphCloud& cloud,

@@ -155,6 +155,15 @@ protected:
             const scalarField& dVolume
         ) const;
 
+        //- How full each cell counts for deposit(): alpha0, plus the
+        //  solid fraction of the cloud's moving bodies (at most 1), so
+        //  that no liquid is put inside a body
+        tmp<scalarField> fullness
+        (
+            const sphCloud& cloud,
+            const scalarField& alpha0
+        ) const;
+
         //- Give the chosen particles back to the grid together: their
         //  volume (and, with returnMomentum, their momentum rho*v*U)
         //  placed by deposit() in cells whose fullness is given by full

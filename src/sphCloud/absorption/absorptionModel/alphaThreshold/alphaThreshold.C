@@ -162,12 +162,7 @@ Foam::label Foam::absorptionModels::alphaThreshold::absorb
 
     // Moving bodies are walls: the part of a cell they cover has no room
     // for the returned liquid (the solid fraction counts as full)
-    const sphBodyInteractionModel& bodies = cloud.bodyInteraction();
-    tmp<scalarField> tfull(alpha0);
-    if (bodies.active())
-    {
-        tfull = min(alpha0 + bodies.solidFraction(), scalar(1));
-    }
+    const tmp<scalarField> tfull(fullness(cloud, alpha0));
     const scalarField& full = tfull();
 
     // Relative slack of the time tests: n steps of T/n reach T

@@ -168,12 +168,7 @@ Foam::label Foam::absorptionModels::resolvedLiquid::absorb
 
     const scalarField alpha0(alpha.primitiveField());
 
-    const sphBodyInteractionModel& bodies = cloud.bodyInteraction();
-    tmp<scalarField> tfull(alpha0);
-    if (bodies.active())
-    {
-        tfull = min(alpha0 + bodies.solidFraction(), scalar(1));
-    }
+    const tmp<scalarField> tfull(fullness(cloud, alpha0));
     const scalarField& full = tfull();
 
     // The liquid a cell holds, the particles' included: a puddle of
