@@ -17,6 +17,7 @@ License
 #include "rigidBodyWall.H"
 #include "addToRunTimeSelectionTable.H"
 #include "boundBox.H"
+#include "entryCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -90,16 +91,7 @@ Foam::sphBodyInteractionModels::rigidBodyWall::rigidBodyWall
                 << exit(FatalIOError);
         }
 
-        for (const entry& e : dict)
-        {
-            if (!wordList({"restitution", "skin"}).found(e.keyword()))
-            {
-                FatalIOErrorInFunction(dict)
-                    << "Unknown entry '" << e.keyword() << "'" << nl
-                    << "Valid entries: (restitution skin)"
-                    << exit(FatalIOError);
-            }
-        }
+        checkEntries(dict, {"restitution", "skin"});
     }
 
     calcCellWidths();

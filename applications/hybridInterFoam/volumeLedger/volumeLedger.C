@@ -6,6 +6,7 @@
 #include "volumeLedger.H"
 #include "fvMesh.H"
 #include "Time.H"
+#include "entryCheck.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -91,6 +92,8 @@ Foam::volumeLedger::volumeLedger
     cells_(cellVolume()),
     particles_(particleVolume)
 {
+    checkEntries(dict, {"log", "writePrecision"});
+
     writePrecision_ = dict.getOrDefault<label>("writePrecision", 16);
     if (writePrecision_ < 1 || writePrecision_ > 20)
     {

@@ -63,6 +63,7 @@ SourceFiles
 #include "fvCFD.H"
 #include "timeSelector.H"
 #include "liquidSurface.H"
+#include "entryCheck.H"
 
 using namespace Foam;
 
@@ -118,6 +119,7 @@ int main(int argc, char *argv[])
             false
         );
     const IOdictionary settings(dictIO);
+    checkEntries(settings, liquidSurface::entries(), {"writeLattice"});
     if (!settings.found("field") && settings.empty())
     {
         Info<< "No settings in " << dictIO.objectPath()

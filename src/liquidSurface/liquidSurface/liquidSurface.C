@@ -20,6 +20,19 @@ License
 #include "foamVtmWriter.H"
 #include "cpuTimeCxx.H"
 
+// * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * * //
+
+const Foam::wordList& Foam::liquidSurface::entries()
+{
+    static const wordList names
+    ({
+        "field", "refinement", "isoValue", "cloud", "kernelScale",
+        "matchVolume", "closeBoundary", "writeImage", "imageMaxPoints"
+    });
+    return names;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::liquidSurface::liquidSurface

@@ -225,6 +225,9 @@ public:
             const bool withImage
         ) const;
 
+        //- The entries the constructor reads from its dictionary
+        static const wordList& entries();
+
         //- Write <dir>/hybridSurface.<ext>.series listing every time
         //  folder of dir that holds hybridSurface.<ext>, in time order
         //  (ParaView's file series, JSON); earlier runs' times stay listed

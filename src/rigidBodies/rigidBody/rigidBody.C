@@ -14,6 +14,7 @@ License
 #include "quaternion.H"
 #include "boundBox.H"
 #include "volFields.H"
+#include "entryCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -250,6 +251,15 @@ Foam::rigidBody::rigidBody
     omegaPrev_(Zero),
     motion_()
 {
+    checkEntries
+    (
+        dict_,
+        {
+            "shape", "density", "centre", "orientation", "velocity",
+            "angularVelocity", "mode", "solver", "restraints", "constraints"
+        }
+    );
+
     if (!(density_ > 0))
     {
         FatalIOErrorInFunction(dict_)

@@ -19,6 +19,7 @@ License
 #include "zeroGradientFvPatchFields.H"
 #include "quaternion.H"
 #include "addToRunTimeSelectionTable.H"
+#include "entryCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -280,6 +281,34 @@ void Foam::fv::rigidBodyPenalisation::writeFileHeader()
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
+void Foam::fv::rigidBodyPenalisation::checkEntries
+(
+    const dictionary& dict
+) const
+{
+    const wordList coeffEntries
+    ({
+        "U", "rho", "p", "nu", "alpha", "penalty", "coefficient",
+        "smoothingWidth", "virtualMassCoeff", "rhoRef", "displaceLiquid",
+        "displacementPasses", "properties"
+    });
+    const wordList optionEntries({"type", "active", "log"});
+    const word coeffsName(modelType_ + "Coeffs");
+
+    if (dict.isDict(coeffsName))
+    {
+        wordList valid(optionEntries);
+        valid.append(coeffsName);
+        Foam::checkEntries(dict, valid);
+        Foam::checkEntries(dict.subDict(coeffsName), coeffEntries);
+    }
+    else
+    {
+        Foam::checkEntries(dict, optionEntries, coeffEntries);
+    }
+}
+
+
 Foam::fv::rigidBodyPenalisation::rigidBodyPenalisation
 (
     const word& name,
@@ -324,6 +353,8 @@ Foam::fv::rigidBodyPenalisation::rigidBodyPenalisation
     torque_(Zero),
     trialTime_(mesh.time().value())
 {
+    checkEntries(dict);
+
     fieldNames_.setSize(1, UName_);
     if (coeffs_.getOrDefault<bool>("displaceLiquid", true))
     {
@@ -672,6 +703,7 @@ bool Foam::fv::rigidBodyPenalisation::read(const dictionary& dict)
 {
     if (option::read(dict))
     {
+        checkEntries(dict);
         penalty_ = coeffs_.getOrDefault<scalar>("penalty", penalty_);
         return true;
     }

@@ -254,6 +254,10 @@ class rigidBodyPenalisation
 
     // Private Member Functions
 
+        //- FatalIOError for an entry of the option's dictionary (or of its
+        //  Coeffs sub-dictionary) that it does not read
+        void checkEntries(const dictionary& dict) const;
+
         //- Gravity (constant/g)
         vector gravity() const;
 

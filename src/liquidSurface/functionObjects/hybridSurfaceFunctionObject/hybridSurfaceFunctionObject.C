@@ -16,6 +16,7 @@ License
 #include "volFields.H"
 #include "instant.H"
 #include "cloud.H"
+#include "entryCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -101,6 +102,23 @@ bool Foam::functionObjects::hybridSurfaceFunctionObject::read
 )
 {
     fvMeshFunctionObject::read(dict);
+
+    // The function object's own entries, then those every function object
+    // takes (functionObject, timeControl, fvMeshFunctionObject)
+    wordList valid(liquidSurface::entries());
+    valid.append("writeLattice");
+    checkEntries
+    (
+        dict,
+        valid,
+        {
+            "type", "libs", "region", "enabled", "log", "timeStart",
+            "timeEnd", "triggerStart", "triggerEnd", "executeControl",
+            "executeInterval", "writeControl", "writeInterval",
+            "outputControl", "outputInterval", "nStepsToStartTimeChange",
+            "deltaTCoeff", "useUserTime"
+        }
+    );
 
     surface_.reset(new liquidSurface(mesh_, dict));
     writeLattice_ = dict.getOrDefault<bool>("writeLattice", false);

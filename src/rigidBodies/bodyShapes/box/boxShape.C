@@ -12,6 +12,7 @@ License
 
 #include "boxShape.H"
 #include "addToRunTimeSelectionTable.H"
+#include "entryCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -32,6 +33,7 @@ Foam::bodyShapes::box::box(const dictionary& dict)
     bodyShape(),
     half_(0.5*dict.get<vector>("length"))
 {
+    checkEntries(dict, {"type", "length"});
     if (!(cmptMin(half_) > 0))
     {
         FatalIOErrorInFunction(dict)

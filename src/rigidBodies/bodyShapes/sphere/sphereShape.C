@@ -13,6 +13,7 @@ License
 #include "sphereShape.H"
 #include "mathematicalConstants.H"
 #include "addToRunTimeSelectionTable.H"
+#include "entryCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -33,6 +34,7 @@ Foam::bodyShapes::sphere::sphere(const dictionary& dict)
     bodyShape(),
     radius_(dict.get<scalar>("radius"))
 {
+    checkEntries(dict, {"type", "radius"});
     if (!(radius_ > 0))
     {
         FatalIOErrorInFunction(dict)

@@ -17,6 +17,7 @@ License
 
 #include "sphCloud.H"
 #include "PstreamReduceOps.H"
+#include "entryCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -43,10 +44,10 @@ Foam::IOobject Foam::sphCloud::propertiesIO(const fvMesh& mesh)
 
 void Foam::sphCloud::readProperties()
 {
-    checkKeywords
+    checkEntries
     (
         dict_,
-        wordList({"active", "solution", "constantProperties", "subModels"})
+        {"active", "solution", "constantProperties", "subModels"}
     );
 
     active_ = dict_.getOrDefault<Switch>("active", true);
@@ -63,6 +64,12 @@ void Foam::sphCloud::readProperties()
     // Look up in the sub-dictionaries of dict_ so that errors name the file
     const dictionary& solDict = dict_.subDict("solution");
     const dictionary& cpDict = dict_.subDict("constantProperties");
+    checkEntries
+    (
+        solDict,
+        {"restitution", "boundAlpha", "boundAlphaTolerance"}
+    );
+    checkEntries(cpDict, {"rho0"});
 
     rho0_ = cpDict.get<scalar>("rho0");
     if (rho0_ <= 0)
@@ -154,26 +161,6 @@ bool Foam::sphCloud::propertiesExist(const fvMesh& mesh)
     IOobject io(propertiesIO(mesh));
     io.readOpt() = IOobject::READ_IF_PRESENT;
     return io.typeHeaderOk<IOdictionary>(true);
-}
-
-
-void Foam::sphCloud::checkKeywords
-(
-    const dictionary& dict,
-    const wordList& valid
-)
-{
-    for (const entry& e : dict)
-    {
-        if (!valid.found(e.keyword()))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Unknown entry '" << e.keyword() << "' in "
-                << dict.name() << nl
-                << "Valid entries: " << flatOutput(valid)
-                << exit(FatalIOError);
-        }
-    }
 }
 
 

@@ -206,14 +206,6 @@ public:
         //- Whether constant/sphCloudProperties exists for this mesh
         static bool propertiesExist(const fvMesh& mesh);
 
-        //- FatalIOError if dict has a keyword not in valid (names the file
-        //  and the keyword, lists the valid ones)
-        static void checkKeywords
-        (
-            const dictionary& dict,
-            const wordList& valid
-        );
-
 
     // Member Functions
 

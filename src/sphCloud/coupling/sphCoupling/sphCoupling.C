@@ -6,6 +6,7 @@
 #include "sphCoupling.H"
 #include "PstreamReduceOps.H"
 #include "clockValue.H"
+#include "entryCheck.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -46,6 +47,15 @@ Foam::sphCoupling::sphCoupling
     }
 
     const dictionary& subModels = cloud_.subModels();
+    checkEntries
+    (
+        subModels,
+        {
+            "seedingModel", "absorptionModel", "bodyInteractionModel",
+            "sphDynamics"
+        },
+        subModelCoeffsNames()
+    );
 
     const dictionary& solution = cloud_.solution();
     if (solution.getOrDefault<bool>("boundAlpha", true))
@@ -103,12 +113,30 @@ Foam::sphCoupling::sphCoupling
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+Foam::wordList Foam::sphCoupling::subModelCoeffsNames()
+{
+    // Every model the selection tables hold: a case may keep the
+    // coefficients of models it does not select now
+    wordList models(seedingModel::dictionaryConstructorTablePtr_->toc());
+    models.append(absorptionModel::dictionaryConstructorTablePtr_->toc());
+    models.append
+    (
+        sphBodyInteractionModel::dictionaryConstructorTablePtr_->toc()
+    );
+    return coeffsNames(models);
+}
+
+
 Foam::dictionary Foam::sphCoupling::sphDynamicsDict
 (
     const dictionary& given,
     const vector& g
 ) const
 {
+    wordList valid(sphMorrisDynamics::validEntries());
+    valid.append("hOverSpacing");
+    checkEntries(given, valid);
+
     dictionary dict(given);
 
     // One density: the liquid's, unless given

@@ -160,6 +160,10 @@ class sphCoupling
             const vector& g
         ) const;
 
+        //- The \<model\>Coeffs keywords of every seeding, absorption and
+        //  body interaction model there is (valid in subModels)
+        static wordList subModelCoeffsNames();
+
         //- Advance the particles by SPH over deltaT and track them
         void advanceParticles(const scalar deltaT);
 

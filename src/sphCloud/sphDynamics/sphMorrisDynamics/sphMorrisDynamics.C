@@ -12,6 +12,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "sphMorrisDynamics.H"
+#include "entryCheck.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -48,6 +49,34 @@ Foam::FixedList<bool, 3> Foam::sphMorrisDynamics::readPeriodic
     }
 
     return periodic;
+}
+
+
+const Foam::wordList& Foam::sphMorrisDynamics::validEntries()
+{
+    static const wordList valid
+    ({
+        "kernel", "h", "rho0", "nu", "c", "Uref", "maxMach", "skin",
+        "wallBetaMax", "periodic", "periodicBox", "timeStepCoeffs"
+    });
+    return valid;
+}
+
+
+const Foam::dictionary& Foam::sphMorrisDynamics::checked
+(
+    const dictionary& dict
+)
+{
+    checkEntries(dict, validEntries());
+
+    const dictionary* coeffsPtr = dict.findDict("timeStepCoeffs");
+    if (coeffsPtr)
+    {
+        checkEntries(*coeffsPtr, {"acoustic", "viscous", "force"});
+    }
+
+    return dict;
 }
 
 
@@ -303,7 +332,7 @@ Foam::sphMorrisDynamics::sphMorrisDynamics
 :
     sphMorrisDynamics
     (
-        readKernelType(dict, nDim),
+        readKernelType(checked(dict), nDim),
         nDim,
         readSmoothingLength(dict),
         sphFluidProperties(dict),

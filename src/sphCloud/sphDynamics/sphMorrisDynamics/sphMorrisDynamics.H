@@ -187,6 +187,10 @@ class sphMorrisDynamics
         //- Read the periodic box of a dictionary, if any direction is
         static boundBox readPeriodicBox(const dictionary& dict);
 
+        //- The dictionary, its entries checked against validEntries
+        //  (and those of timeStepCoeffs): an unknown one is FatalIOError
+        static const dictionary& checked(const dictionary& dict);
+
         //- The kernel name of a dictionary, checked against the kernels
         //  there are (FatalIOError naming the dictionary otherwise)
         static word readKernelType(const dictionary& dict, const label nDim);
@@ -264,6 +268,12 @@ public:
             const sphStableTimeStep& timeStep = sphStableTimeStep(),
             const scalar wallBetaMax = 1.5
         );
+
+
+    // Static Member Functions
+
+        //- The entries the dictionary constructor reads
+        static const wordList& validEntries();
 
 
     // Member Functions

@@ -17,6 +17,7 @@ License
 
 #include "alphaThreshold.H"
 #include "addToRunTimeSelectionTable.H"
+#include "entryCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -43,17 +44,7 @@ void Foam::absorptionModels::alphaThreshold::readCoeffs
         "airborneAlpha", "alphaAbsorb", "minAge", "maxLiquidTime",
         "returnMomentum"
     });
-    for (const entry& e : dict)
-    {
-        if (!valid.found(e.keyword()))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Unknown entry '" << e.keyword() << "' in "
-                << dict.name() << nl
-                << "Valid entries: " << flatOutput(valid)
-                << exit(FatalIOError);
-        }
-    }
+    checkEntries(dict, valid);
 
     airborneAlpha_ = dict.getOrDefault<scalar>("airborneAlpha", 0.5);
     if (!(airborneAlpha_ > 0 && airborneAlpha_ < 1))

@@ -16,6 +16,7 @@ License
 
 #include "resolvedLiquid.H"
 #include "addToRunTimeSelectionTable.H"
+#include "entryCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -58,17 +59,7 @@ Foam::absorptionModels::resolvedLiquid::resolvedLiquid
         "alphaAbsorb", "alphaFull", "layers", "erosion", "wallLayers",
         "wallAlphaAbsorb", "airborneAlpha", "minAge", "returnMomentum"
     });
-    for (const entry& e : dict)
-    {
-        if (!valid.found(e.keyword()))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Unknown entry '" << e.keyword() << "' in "
-                << dict.name() << nl
-                << "Valid entries: " << flatOutput(valid)
-                << exit(FatalIOError);
-        }
-    }
+    checkEntries(dict, valid);
 
     alphaAbsorb_ = dict.getOrDefault<scalar>("alphaAbsorb", alphaAbsorb_);
     airborneAlpha_ =

@@ -19,6 +19,7 @@ License
 #include "plicReconstruction.H"
 #include "interpolationCellPoint.H"
 #include "fvcGrad.H"
+#include "entryCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -64,17 +65,7 @@ Foam::seedingModels::thinLiquid::thinLiquid
         "outwardOnly", "wallCells", "wallLayers", "seedFraction",
         "maxParticlesPerCell"
     });
-    for (const entry& e : dict)
-    {
-        if (!valid.found(e.keyword()))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Unknown entry '" << e.keyword() << "' in "
-                << dict.name() << nl
-                << "Valid entries: " << flatOutput(valid)
-                << exit(FatalIOError);
-        }
-    }
+    checkEntries(dict, valid);
 
     particleSpacing_ =
         dict.getOrDefault<scalar>("particleSpacing", particleSpacing_);

@@ -20,6 +20,7 @@ License
 #include "interpolationCellPoint.H"
 #include "fvcGrad.H"
 #include "boundBox.H"
+#include "entryCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -158,23 +159,14 @@ Foam::seedingModels::underResolvedCell::underResolvedCell
     }
 
     // A misspelt optional entry must not be silently ignored
-    for (const entry& e : dict)
-    {
-        if
-        (
-           !wordList
-            ({
-                "gamma", "particleVolume", "particleSpacing", "alphaMin",
-                "alphaMax", "outwardOnly", "seedFraction",
-                "maxParticlesPerCell"
-            }).found(e.keyword())
-        )
+    checkEntries
+    (
+        dict,
         {
-            FatalIOErrorInFunction(dict)
-                << "Unknown entry '" << e.keyword() << "'"
-                << exit(FatalIOError);
+            "gamma", "particleVolume", "particleSpacing", "alphaMin",
+            "alphaMax", "outwardOnly", "seedFraction", "maxParticlesPerCell"
         }
-    }
+    );
 
     checkCourantLimits(gamma_, mesh.time());
 }

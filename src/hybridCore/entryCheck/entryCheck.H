@@ -1,0 +1,80 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
+   \\    /   O peration     |
+    \\  /    A nd           |
+     \\/     M anipulation  |
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam, built on OpenFOAM v1912.
+
+    hybridInterFoam is free software: you can redistribute it and/or modify
+    it under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.
+
+Function
+    Foam::checkEntries
+
+Description
+    The one check that a project dictionary holds only the entries its
+    reader knows: an unknown keyword (a misspelt optional entry, which would
+    otherwise fall back to its default without a word) is a FatalIOError
+    naming the file, the line and the entry, listing the valid entries and
+    the closest one ("did you mean").
+
+    Every dictionary the project reads calls it once, with the full list of
+    the entries it may read.  Sub-dictionaries are checked by their own
+    readers.
+
+Usage
+    \verbatim
+    checkEntries(dict, {"active", "solution", "subModels"});
+
+    // A dictionary of sub-models also takes <model>Coeffs of every model
+    // its selection tables know (kept for models not selected now)
+    checkEntries(subModels, valid, coeffsNames(seedingModel::...Toc()));
+    \endverbatim
+
+SourceFiles
+    entryCheck.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef entryCheck_H
+#define entryCheck_H
+
+#include "dictionary.H"
+#include "wordList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- Fatal IO error (naming the file and entry) for the first entry of dict
+//  whose keyword is not in valid
+void checkEntries(const dictionary& dict, const wordList& valid);
+
+//- The same, with a second list of valid keywords (e.g. coeffsNames)
+void checkEntries
+(
+    const dictionary& dict,
+    const wordList& valid,
+    const wordList& alsoValid
+);
+
+//- The \<model\>Coeffs keyword of each model name
+wordList coeffsNames(const wordList& models);
+
+//- Of the candidates, the one closest to keyword (case-insensitive edit
+//  distance), or an empty word if none is within a third of its length
+word closestEntry(const word& keyword, const wordList& candidates);
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
