@@ -71,7 +71,8 @@ def test_absorption_model(case):
     assert number(out, "particles in gas kept") == 5
 
     # 4. spill: alpha never above 1, the excess shared by room
-    assert number(out, "alpha of the cell after") == pytest.approx(1, abs=1e-15)
+    assert number(out, "alpha of the cell after") == pytest.approx(
+        1, abs=1e-15)
     assert number(out, "max |share - expected|/V") < 1e-15
     assert number(out, "other cells changed") == 0
     for m in re.finditer(r"^max alpha\s+([-+0-9.eE]+)", out, re.MULTILINE):

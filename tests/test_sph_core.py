@@ -91,7 +91,8 @@ def test_ballistic():
         assert r["pathError"] < 1e-9, name
         assert r["minPair/dx"] > 0.5, name
         assert r["internalKE"] <= 1.01*r["internalKE0"] + 1e-20, name
-    assert recs["spreading"]["minPair/dx"] >= recs["spreading"]["initialMinPair/dx"]
+    spreading = recs["spreading"]
+    assert spreading["minPair/dx"] >= spreading["initialMinPair/dx"]
     assert "empty subSteps 0 searches 0" in out
 
 

@@ -137,7 +137,8 @@ def main():
     print("|---" * 13 + "|")
     for r in rows:
         s = r["shares"]
-        body = "-" if r["bodyShare"] is None else f"{100 * r['bodyShare']:.1f}%"
+        share = r["bodyShare"]
+        body = "-" if share is None else f"{100 * share:.1f}%"
         print(f"| {r['scene']} | {r['endTime']:g} s | {r['steps']} | "
               f"{r['frames']} | {r['solverCpu']:.0f} s | "
               f"{r['cpuPerFrame']:.2f} s | {100 * s['grid']:.1f}% | "

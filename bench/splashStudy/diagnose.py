@@ -383,7 +383,8 @@ def plots(results, rows, frames, n):
         ax.set_title(f"t = {tt:.3f} s", fontsize=9)
     fig.suptitle("fine grid (2x): bulk blue, thin sheet red, thin drop "
                  "green; base grid alpha = 0.5 black; flagged on the base "
-                 "grid: no full cell within 1, outward, off walls (orange squares), eq. 1 gamma 0.25 "
+                 "grid: no full cell within 1, outward, off walls (orange "
+                 "squares), eq. 1 gamma 0.25 "
                  "(magenta x)", fontsize=8)
     fig.tight_layout()
     fig.savefig(results / "frames.png", dpi=80)

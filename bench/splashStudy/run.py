@@ -26,7 +26,8 @@ reference, and of the fourth, each scaled by the ball's (area or radius).
 
     . etc/bashrc && build/venv/bin/python bench/splashStudy/run.py \\
         [--resolutions 16 32 64 128] [--reference 128] [--end-time 0.08] \\
-        [--write-interval 0.004] [--gamma 0.25] [--results DIR] [--summary-only]
+        [--write-interval 0.004] [--gamma 0.25] [--results DIR] \\
+        [--summary-only]
 """
 
 import argparse
