@@ -1072,6 +1072,17 @@ Foam::fineLattice::fineLattice
         }
     }
 
+    // The cells of the particles in non-hex cells (in no group: their
+    // volume goes to their cell's coarse liquid, which must be an active
+    // cell, even when it is pure and no other particle is near)
+    forAll(parts_, parti)
+    {
+        if (partPoly_[parti] && partOwned_.test(parti))
+        {
+            particleCells.set(partCells_[parti]);
+        }
+    }
+
     // Particle cells and one layer of point neighbours around them (also
     // across processor boundaries), so the particle liquid stays clear of
     // the unrefined cells

@@ -19,6 +19,7 @@ License
 #include "instant.H"
 #include "foamVtmWriter.H"
 #include "cpuTimeCxx.H"
+#include "StringStream.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -163,12 +164,45 @@ void Foam::liquidSurface::report(Ostream& os) const
     const label nLost = returnReduce(lat.nLostParticles(), sumOp<label>());
     if (nNonHex)
     {
+        // Their shapes (a cell matching no model is a polyhedron), and the
+        // first few of the master's cell labels
+        const labelList& nonHex = lat.nonHexActiveCells();
+        const wordList models({"tet", "pyr", "prism", "tetWedge", "wedge"});
+        labelList perModel(models.size() + 1, Zero);
+        for (const label celli : nonHex)
+        {
+            const label m =
+                models.find(mesh_.cellShapes()[celli].model().name());
+            ++perModel[m < 0 ? models.size() : m];
+        }
+        OStringStream shapes;
+        forAll(perModel, m)
+        {
+            const label n = returnReduce(perModel[m], sumOp<label>());
+            if (n)
+            {
+                shapes
+                    << (shapes.str().size() ? ", " : "") << n << ' '
+                    << (m < models.size() ? models[m] : word("polyhedra"));
+            }
+        }
+        const label nShown = min(nonHex.size(), label(8));
+        OStringStream first;
+        for (label i = 0; i < nShown; ++i)
+        {
+            first << ' ' << nonHex[i];
+        }
+
         WarningInFunction
             << nNonHex
             << " active cells are not hexahedra: they are not refined,"
             << " the surface runs through them on the coarse field"
-            << " (cell value at the centre, point values on the faces)"
-            << endl;
+            << " (cell value at the centre, point values on the faces),"
+            << " and particles in them add to that cell value" << nl
+            << "    unrefined cells: " << shapes.str().c_str() << nl
+            << "    cell labels" << (Pstream::parRun() ? " (master)" : "")
+            << ':' << first.str().c_str()
+            << (nShown < nonHex.size() ? " ..." : "") << endl;
     }
     if (nLost)
     {
