@@ -94,14 +94,14 @@ def edge_and_ball_particles(n):
     return positions, [dp**3] * len(positions), len(top) + len(floor)
 
 
-@pytest.fixture(scope="module")
-def dual_box(tmp_path_factory):
+def make_dual_box(case):
     """A unit box of 12^3 hex cells through polyDualMesh 60: a pool of
     depth 0.3 (setFields) and particles at time 0 in edge cells (above
     and below the water surface, away from the interface) and in a ball
-    over the pool."""
+    over the pool.  The case, its number of polyhedra, the particle
+    volume and the number of particles in edge cells."""
     n = N
-    case = make_cube(tmp_path_factory.mktemp("dual") / "box", n)
+    case = make_cube(case, n)
     run(["polyDualMesh", "60", "-overwrite"], cwd=case)
     check = run(["checkMesh"], cwd=case)
     polyhedra = int(re.search(r"polyhedra:\s+(\d+)", check.output).group(1))
@@ -119,6 +119,12 @@ def dual_box(tmp_path_factory):
     positions, volumes, n_edge = edge_and_ball_particles(n)
     write_cloud(case, "0", positions, volumes)
     return case, polyhedra, np.sum(volumes), n_edge
+
+
+@pytest.fixture(scope="module")
+def dual_box(tmp_path_factory):
+    """The polyDualMesh box (make_dual_box), made once for the module."""
+    return make_dual_box(tmp_path_factory.mktemp("dual") / "box")
 
 
 def test_particles_in_unrefined_cells(dual_box):
