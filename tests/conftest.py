@@ -8,12 +8,16 @@ The suite runs with the project environment set (``./Alltest`` sources
 import os
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 PROJECT = Path(__file__).resolve().parents[1]
+
+# The case builders the tests share with bench/ (python/hybridcases)
+sys.path.insert(0, str(PROJECT / "python"))
 TUTORIALS = PROJECT / "tutorials"
 
 

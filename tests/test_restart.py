@@ -16,8 +16,8 @@ import numpy as np
 import pytest
 from foamlib import FoamCase
 
-import restartcase as rc
-from splashcase import make_splash
+from hybridcases import restart as rc
+from hybridcases.splash import make_splash
 
 SEED = 1912
 END_TIME = 0.04

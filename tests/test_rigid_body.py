@@ -13,7 +13,6 @@ curve's terminal speed."""
 import re
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -21,9 +20,9 @@ import pytest
 from foamlib import FoamCase, FoamFile
 
 from conftest import read_ledger, run
+from hybridcases.terminal import make_terminal_case
 
 CASE = Path(__file__).resolve().parent / "cases" / "rigidBody2D"
-BENCH = Path(__file__).resolve().parents[1] / "bench" / "rigidBody"
 RADIUS = 0.0125
 COLUMNS = ("time x y z vx vy vz qw qx qy qz omegax omegay omegaz "
            "Fx Fy Fz Tx Ty Tz").split()
@@ -189,7 +188,7 @@ def drag_curve_speed(d, density, nu, rho=1000.0, g=9.81):
 def test_sphere_terminal_speed_3d(tmp_path):
     """A sphere ten cells across (d 10 mm, density 2000) falls in a liquid
     of nu 1e-4 (Re ~ 20): a quarter tank with symmetry planes through its
-    axis (bench/rigidBody/setupTerminal.py, 23 x 23 x 110 cells, 110 mm
+    axis (hybridcases.terminal, 23 x 23 x 110 cells, 110 mm
     height), held on the axis by sixDoFRigidBodyMotion's constraints.  By
     0.3 s it is within 2% of its terminal speed (bench: 0.45 s); the speed
     is within 20% of the drag curve times Di Felice's wall factor for a
@@ -197,8 +196,7 @@ def test_sphere_terminal_speed_3d(tmp_path):
     case = tmp_path / "terminal"
     shutil.copytree(CASE, case)
     shutil.copytree(case / "0.orig", case / "0")
-    run([sys.executable, BENCH / "setupTerminal.py", case, 0.01, 10, 2000,
-         1e-4, 0.08, 0.11, 0.085, 0.3], case, log="log.setup")
+    make_terminal_case(case, 0.01, 10, 2000, 1e-4, 0.08, 0.11, 0.085, 0.3)
     run(["blockMesh"], case)
     run(["setFields"], case)
     out = run(["hybridInterFoam"], case).output

@@ -13,7 +13,7 @@ import pytest
 from foamlib import FoamCase
 
 from conftest import read_ledger, run
-from splashcase import alpha_range
+from hybridcases.splash import alpha_range
 
 CASE = Path(__file__).resolve().parent / "cases" / "dropSplash2D"
 

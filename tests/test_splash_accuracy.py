@@ -14,7 +14,6 @@ doc/splash-accuracy.md: 0.285 r against 1.306 r).  The former default, eq. 1
 with gamma 0.25, made 0.74 r against 1.31 r there (ratio 0.56; this test
 asks for 0.5)."""
 
-import importlib.util
 import shutil
 from pathlib import Path
 
@@ -23,14 +22,11 @@ import pytest
 from foamlib import FoamCase
 
 from conftest import run
+from hybridcases import ball as study
 
 PROJECT = Path(__file__).resolve().parents[1]
 DEFAULT_CLOUD = PROJECT / "etc" / "caseDicts" / "sphCloudProperties"
 
-_spec = importlib.util.spec_from_file_location(
-    "splashStudy", PROJECT / "bench" / "splashStudy" / "run.py")
-study = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(study)
 
 END_TIME = 0.06
 WRITE = 0.004

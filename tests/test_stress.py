@@ -6,7 +6,7 @@ a bounded particle count and no particle outside the domain."""
 
 import pytest
 
-from splashcase import make_splash, run_and_check
+from hybridcases.splash import make_splash, run_and_check
 
 # At maxCo = maxAlphaCo = 1 MULES alone leaves alpha beyond 1e-6 (measured:
 # 1.00006 and -1.02e-6 with 3 alpha sub-cycles); with a cloud the solver

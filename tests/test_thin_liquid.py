@@ -2,8 +2,8 @@
 seeding, resolvedLiquid absorption and the sphDynamics entries derived from
 the seeding's particle spacing, on short 2D runs of tests/cases/dropSplash2D
 (40 x 40 cells of 5 mm) with constant/sphCloudProperties replaced by one
-that includes the default file, alpha converged as splashcase.make_splash
-converges it (tolerance 1e-14).
+that includes the default file, alpha converged as
+hybridcases.splash.make_splash converges it (tolerance 1e-14).
 
 1. A calm pool seeds nothing: not with its surface on cell faces, nor with
    a half-full surface row (surface cells with full cells below them); the
@@ -30,7 +30,7 @@ import pytest
 from foamlib import FoamCase, FoamFieldFile
 
 from conftest import TUTORIALS, run
-from splashcase import alpha_range, ledger, make_splash
+from hybridcases.splash import alpha_range, ledger, make_splash
 
 CELL = 0.2 / 40          # the case's cell size [m]
 G = 9.81                 # constant/g [m/s^2]

@@ -5,7 +5,7 @@ nx x 3nx/2 grid, killed with SIGKILL at seeded random points (half of them
 while a time directory is written) and restarted from the latest complete
 time until it ends, against the uninterrupted run; stock interFoam killed
 between writes on the same scene gives the differences a restart alone
-makes.  The kill machinery is tests/restartcase.py (the CI test is
+makes.  The kill machinery is python/hybridcases/restart.py (the CI test is
 tests/test_restart.py).  Prints a table and writes it to the results file.
 
     . etc/bashrc && build/venv/bin/python bench/restart/run.py \\
@@ -15,7 +15,6 @@ tests/test_restart.py).  Prints a table and writes it to the results file.
 
 import argparse
 import datetime
-import importlib.util
 import os
 import shutil
 import subprocess
@@ -27,14 +26,10 @@ import numpy as np
 from foamlib import FoamCase
 
 PROJECT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(PROJECT / "tests"))
+sys.path.insert(0, str(PROJECT / "python"))
 
-import restartcase as rc                                    # noqa: E402
-
-_spec = importlib.util.spec_from_file_location(
-    "splashStudy", PROJECT / "bench" / "splashStudy" / "run.py")
-splash = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(splash)
+from hybridcases import ball as splash                      # noqa: E402
+from hybridcases import restart as rc                       # noqa: E402
 
 
 def cloud_line(log):

@@ -35,7 +35,8 @@ terminal()  # coefficient
     rm -rf "$case"
     cp -r "$root/tests/cases/rigidBody2D" "$case"
     cp -r "$case/0.orig" "$case/0"
-    "$python" "$here/setupTerminal.py" "$case" 0.01 "$nd" 2000 1e-4 0.08 \
+    PYTHONPATH="$root/python" "$python" -m hybridcases.terminal \
+        "$case" 0.01 "$nd" 2000 1e-4 0.08 \
         0.16 0.13 0.45 "$1" "$dtMax" > "$case/log.setup" || return 1
     (
         cd "$case" || exit 1

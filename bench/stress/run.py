@@ -20,8 +20,8 @@ import sys
 import tempfile
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tests"))
-from splashcase import make_splash, run_and_check  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
+from hybridcases.splash import make_splash, run_and_check  # noqa: E402
 
 
 def passed(r):

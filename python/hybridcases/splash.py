@@ -1,6 +1,7 @@
 """The drop-splash case of tests/cases/dropSplash2D, varied for stress
 runs (impact speed, gamma, maxCo, particle size), and the checks made on a
-finished run.  Used by tests/test_stress.py and bench/stress."""
+finished run.  Used by tests (stress, restart, splash, thin liquid) and
+bench/stress."""
 
 import math
 import re
@@ -11,7 +12,9 @@ from pathlib import Path
 import numpy as np
 from foamlib import FoamCase, FoamFile
 
-CASE = Path(__file__).resolve().parent / "cases" / "dropSplash2D"
+from hybridcases import CASES
+
+CASE = CASES / "dropSplash2D"
 
 
 def ledger(case):
