@@ -1,5 +1,6 @@
 // The liquid volume ledger of the run (see volumeLedger.H); its settings are
 // the optional volumeLedger sub-dictionary of system/controlDict.
+checkSubDicts(runTime.controlDict(), {"volumeLedger"});
 volumeLedger ledger
 (
     alpha1,

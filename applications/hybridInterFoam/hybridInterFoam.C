@@ -53,6 +53,7 @@ Usage
 #include "volumeLedger.H"
 #include "solverTimers.H"
 #include "timeWriteGuard.H"
+#include "entryCheck.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -74,6 +75,7 @@ int main(int argc, char *argv[])
     #include "createDynamicFvMesh.H"
     #include "initContinuityErrs.H"
     #include "createDyMControls.H"
+    #include "checkFvOptionTypes.H"
     #include "createFields.H"
     #include "createAlphaFluxes.H"
     #include "initCorrectPhi.H"

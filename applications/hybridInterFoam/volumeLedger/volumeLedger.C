@@ -82,7 +82,7 @@ Foam::volumeLedger::volumeLedger
             IOobject::NO_WRITE
         )
     ),
-    log_(dict.getOrDefault<bool>("log", true)),
+    log_(true),
     initial_(0),
     inflow_(0),
     outflow_(0),
@@ -94,6 +94,7 @@ Foam::volumeLedger::volumeLedger
 {
     checkEntries(dict, {"log", "writePrecision"});
 
+    log_ = dict.getOrDefault<bool>("log", true);
     writePrecision_ = dict.getOrDefault<label>("writePrecision", 16);
     if (writePrecision_ < 1 || writePrecision_ > 20)
     {

@@ -98,7 +98,8 @@ void Foam::checkEntries
 (
     const dictionary& dict,
     const wordList& valid,
-    const wordList& alsoValid
+    const wordList& alsoValid,
+    const wordList& subDicts
 )
 {
     for (const entry& e : dict)
@@ -106,6 +107,30 @@ void Foam::checkEntries
         const word key(e.keyword());
         if (valid.found(key) || alsoValid.found(key))
         {
+            const bool isSubDict =
+                subDicts.found(key) || key.ends_with("Coeffs");
+            if (isSubDict != e.isDict())
+            {
+                OSstream& os = FatalIOError
+                (
+                    FUNCTION_NAME,
+                    __FILE__,
+                    __LINE__,
+                    dict.name(),
+                    e.startLineNumber(),
+                    e.endLineNumber()
+                );
+                os  << "Entry '" << key << "' in " << dict.name();
+                if (isSubDict)
+                {
+                    os  << " must be a sub-dictionary { ... }";
+                }
+                else
+                {
+                    os  << " must be a value, not a sub-dictionary";
+                }
+                os  << nl << exit(FatalIOError);
+            }
             continue;
         }
 
@@ -137,9 +162,26 @@ void Foam::checkEntries
 }
 
 
-void Foam::checkEntries(const dictionary& dict, const wordList& valid)
+void Foam::checkSubDicts(const dictionary& dict, const wordList& keys)
 {
-    checkEntries(dict, valid, wordList());
+    for (const word& key : keys)
+    {
+        const entry* ePtr = dict.findEntry(key, keyType::LITERAL);
+        if (ePtr && !ePtr->isDict())
+        {
+            FatalIOError
+            (
+                FUNCTION_NAME,
+                __FILE__,
+                __LINE__,
+                dict.name(),
+                ePtr->startLineNumber(),
+                ePtr->endLineNumber()
+            )   << "Entry '" << key << "' in " << dict.name()
+                << " must be a sub-dictionary { ... }" << nl
+                << exit(FatalIOError);
+        }
+    }
 }
 
 

@@ -231,7 +231,7 @@ Foam::rigidBody::rigidBody
     ),
     shape_(),
     mode_(motionMode::twoWay),
-    density_(dict_.get<scalar>("density")),
+    density_(0),
     smoothingWidth_(smoothingWidth),
     rhoRef_(rhoRef),
     virtualMassCoeff_(virtualMassCoeff),
@@ -241,10 +241,10 @@ Foam::rigidBody::rigidBody
     mass_(0),
     inertia_(Zero),
     time0_(mesh.time().startTime().value()),
-    centre0_(dict_.get<point>("centre")),
-    Q0_(dict_.getOrDefault<tensor>("orientation", tensor::I)),
-    v0_(dict_.get<vector>("velocity")),
-    omega0_(dict_.get<vector>("angularVelocity")),
+    centre0_(Zero),
+    Q0_(tensor::I),
+    v0_(Zero),
+    omega0_(Zero),
     current_(),
     trial_(),
     vPrev_(Zero),
@@ -257,8 +257,15 @@ Foam::rigidBody::rigidBody
         {
             "shape", "density", "centre", "orientation", "velocity",
             "angularVelocity", "mode", "solver", "restraints", "constraints"
-        }
+        },
+        wordList(),
+        {"shape", "solver", "restraints", "constraints"}
     );
+    density_ = dict_.get<scalar>("density");
+    centre0_ = dict_.get<point>("centre");
+    Q0_ = dict_.getOrDefault<tensor>("orientation", tensor::I);
+    v0_ = dict_.get<vector>("velocity");
+    omega0_ = dict_.get<vector>("angularVelocity");
 
     if (!(density_ > 0))
     {
@@ -286,6 +293,18 @@ Foam::rigidBody::rigidBody
             << exit(FatalIOError);
     }
     shape_ = bodyShape::New(dict_.subDict("shape"));
+
+    // A body far larger than the domain covers it all and moves nothing;
+    // its volume and inertia would overflow
+    const scalar domain = mesh_.bounds().mag();
+    if (!(shape_->boundingRadius() < 1e3*domain))
+    {
+        FatalIOErrorInFunction(dict_.subDict("shape"))
+            << "Entry 'shape': the body's bounding radius "
+            << shape_->boundingRadius() << " m is over 1000 times the"
+            << " domain's size " << domain << " m" << nl
+            << exit(FatalIOError);
+    }
 
     if (mag((Q0_ & Q0_.T()) - tensor::I) > 1e-6 || det(Q0_) < 0)
     {

@@ -281,10 +281,11 @@ void Foam::fv::rigidBodyPenalisation::writeFileHeader()
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-void Foam::fv::rigidBodyPenalisation::checkEntries
+const Foam::dictionary& Foam::fv::rigidBodyPenalisation::checked
 (
-    const dictionary& dict
-) const
+    const dictionary& dict,
+    const word& modelType
+)
 {
     const wordList coeffEntries
     ({
@@ -293,7 +294,7 @@ void Foam::fv::rigidBodyPenalisation::checkEntries
         "displacementPasses", "properties"
     });
     const wordList optionEntries({"type", "active", "log"});
-    const word coeffsName(modelType_ + "Coeffs");
+    const word coeffsName(modelType + "Coeffs");
 
     if (dict.isDict(coeffsName))
     {
@@ -306,6 +307,8 @@ void Foam::fv::rigidBodyPenalisation::checkEntries
     {
         Foam::checkEntries(dict, optionEntries, coeffEntries);
     }
+
+    return dict;
 }
 
 
@@ -317,7 +320,7 @@ Foam::fv::rigidBodyPenalisation::rigidBodyPenalisation
     const fvMesh& mesh
 )
 :
-    option(name, modelType, dict, mesh),
+    option(name, modelType, checked(dict, modelType), mesh),
     functionObjects::writeFile(mesh, "rigidBody", "rigidBody"),
     UName_(coeffs_.getOrDefault<word>("U", "U")),
     rhoName_(coeffs_.getOrDefault<word>("rho", "rho")),
@@ -353,8 +356,6 @@ Foam::fv::rigidBodyPenalisation::rigidBodyPenalisation
     torque_(Zero),
     trialTime_(mesh.time().value())
 {
-    checkEntries(dict);
-
     fieldNames_.setSize(1, UName_);
     if (coeffs_.getOrDefault<bool>("displaceLiquid", true))
     {
@@ -701,9 +702,8 @@ void Foam::fv::rigidBodyPenalisation::correct(volScalarField& alpha)
 
 bool Foam::fv::rigidBodyPenalisation::read(const dictionary& dict)
 {
-    if (option::read(dict))
+    if (option::read(checked(dict, modelType_)))
     {
-        checkEntries(dict);
         penalty_ = coeffs_.getOrDefault<scalar>("penalty", penalty_);
         return true;
     }

@@ -254,9 +254,14 @@ class rigidBodyPenalisation
 
     // Private Member Functions
 
-        //- FatalIOError for an entry of the option's dictionary (or of its
-        //  Coeffs sub-dictionary) that it does not read
-        void checkEntries(const dictionary& dict) const;
+        //- The option's dictionary, after a FatalIOError for an entry of it
+        //  (or of its Coeffs sub-dictionary) that it does not read; checked
+        //  before fv::option, whose own lookups abort on a wrong kind
+        static const dictionary& checked
+        (
+            const dictionary& dict,
+            const word& modelType
+        );
 
         //- Gravity (constant/g)
         vector gravity() const;

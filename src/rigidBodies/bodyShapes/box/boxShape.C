@@ -31,9 +31,10 @@ namespace bodyShapes
 Foam::bodyShapes::box::box(const dictionary& dict)
 :
     bodyShape(),
-    half_(0.5*dict.get<vector>("length"))
+    half_(Zero)
 {
     checkEntries(dict, {"type", "length"});
+    half_ = 0.5*dict.get<vector>("length");
     if (!(cmptMin(half_) > 0))
     {
         FatalIOErrorInFunction(dict)

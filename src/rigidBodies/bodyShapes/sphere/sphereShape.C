@@ -32,9 +32,10 @@ namespace bodyShapes
 Foam::bodyShapes::sphere::sphere(const dictionary& dict)
 :
     bodyShape(),
-    radius_(dict.get<scalar>("radius"))
+    radius_(0)
 {
     checkEntries(dict, {"type", "radius"});
+    radius_ = dict.get<scalar>("radius");
     if (!(radius_ > 0))
     {
         FatalIOErrorInFunction(dict)

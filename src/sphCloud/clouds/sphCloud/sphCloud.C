@@ -44,11 +44,10 @@ Foam::IOobject Foam::sphCloud::propertiesIO(const fvMesh& mesh)
 
 void Foam::sphCloud::readProperties()
 {
-    checkEntries
-    (
-        dict_,
-        {"active", "solution", "constantProperties", "subModels"}
-    );
+    const wordList subDicts({"solution", "constantProperties", "subModels"});
+    wordList valid(subDicts);
+    valid.append("active");
+    checkEntries(dict_, valid, wordList(), subDicts);
 
     active_ = dict_.getOrDefault<Switch>("active", true);
 

@@ -54,7 +54,8 @@ Foam::sphCoupling::sphCoupling
             "seedingModel", "absorptionModel", "bodyInteractionModel",
             "sphDynamics"
         },
-        subModelCoeffsNames()
+        subModelCoeffsNames(),
+        {"sphDynamics"}
     );
 
     const dictionary& solution = cloud_.solution();

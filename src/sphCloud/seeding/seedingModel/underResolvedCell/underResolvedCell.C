@@ -92,6 +92,16 @@ Foam::seedingModels::underResolvedCell::underResolvedCell
     // error names the file and the missing dictionary
     const dictionary& dict = subModels.subDict(word(typeName) + "Coeffs");
 
+    // A misspelt optional entry must not be silently ignored
+    checkEntries
+    (
+        dict,
+        {
+            "gamma", "particleVolume", "particleSpacing", "alphaMin",
+            "alphaMax", "outwardOnly", "seedFraction", "maxParticlesPerCell"
+        }
+    );
+
     gamma_ = dict.get<scalar>("gamma");
     if (!(gamma_ > 0 && gamma_ < 1))
     {
@@ -158,15 +168,6 @@ Foam::seedingModels::underResolvedCell::underResolvedCell
             << " must be at least 1" << exit(FatalIOError);
     }
 
-    // A misspelt optional entry must not be silently ignored
-    checkEntries
-    (
-        dict,
-        {
-            "gamma", "particleVolume", "particleSpacing", "alphaMin",
-            "alphaMax", "outwardOnly", "seedFraction", "maxParticlesPerCell"
-        }
-    );
 
     checkCourantLimits(gamma_, mesh.time());
 }
