@@ -32,6 +32,7 @@ def time_steps(log):
     return len(re.findall(r"^Time = ", log, flags=re.M))
 
 
+@pytest.mark.slow
 def test_same_as_interFoam(damBreak, tmp_path):
     """With no cloud, the final fields equal interFoam's to 1e-12 relative
     and the run takes the same number of time steps."""
@@ -94,6 +95,7 @@ def test_ledger_detects_loose_solver(damBreak):
     assert drift > 1e-8
 
 
+@pytest.mark.slow
 def test_tutorial_vtk_output(tmp_path):
     """The tutorial runs with foamRunTutorials and writes VTK files that
     meshio reads: the cell count, alpha in [0,1] and the liquid volume
@@ -147,6 +149,7 @@ def stop_and_restart(case, solver, stop=0.2, end=0.4):
     return run([solver], case, log="log.second").output
 
 
+@pytest.mark.slow
 def test_restart_continues(damBreak, tmp_path):
     """Stopped at a write time and restarted, the run continues its ledger
     and ends with the fields that stock interFoam gives for the same
@@ -193,6 +196,7 @@ def test_restart_continues(damBreak, tmp_path):
     assert np.abs(restarted["drift"]).max() < 1e-10
 
 
+@pytest.mark.slow
 def test_progress_and_timings(damBreak):
     out = run(["hybridInterFoam"], damBreak).output
     progress = re.findall(r"^Progress: time (\S+) of 0.4 \((\S+)% done\)",
@@ -208,6 +212,7 @@ def test_progress_and_timings(damBreak):
         assert re.search(rf"^    {part}.*: \S+ s", out, flags=re.M), part
 
 
+@pytest.mark.slow
 def test_decomposed_run(tmp_path):
     """The tutorial's Allrun parallel: decomposePar, mpirun -np 2
     hybridInterFoam -parallel, reconstructPar; the ledger is global (one

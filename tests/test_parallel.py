@@ -589,6 +589,7 @@ def test_hostfile_localhost(tmp_path):
     assert np.abs(read_ledger(case)["drift"]).max() < 1e-10
 
 
+@pytest.mark.slow
 def test_default_cloud_decomposed(tmp_path):
     """The default cloud (etc/caseDicts/sphCloudProperties: thinLiquid's
     "full cell near" grown through the mesh points, synchronised across

@@ -22,6 +22,9 @@ from foamlib import FoamCase, FoamFile
 
 from conftest import copy_tutorial, read_ledger, run
 
+# The whole module is slow (./Alltest --all runs it): 3D jet runs
+pytestmark = pytest.mark.slow
+
 U_IN = 1.8              # m/s, normal to the wall x = 0
 CENTRE = (3.0, 2.5)     # (y, z) of the pipe's axis on that wall [m]
 RADIUS = 0.5            # m

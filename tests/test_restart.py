@@ -57,6 +57,7 @@ def uninterrupted_and_interrupted(base, solver, points, name):
     return a, b, log_a, history
 
 
+@pytest.mark.slow
 def test_restart_after_kills(base):
     # Stock interFoam (no cloud) killed between writes: what a restart
     # alone changes on this case
@@ -134,6 +135,7 @@ def test_stock_interFoam_picks_up_a_half_written_directory(base):
     assert "FOAM FATAL" in proc.stdout and "/0.008/" in proc.stdout
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(shutil.which("mpirun") is None, reason="no mpirun")
 def test_parallel_half_written_time_is_refused(base):
     """np 2: one processor killed while writing 0.008/U; every processor

@@ -96,6 +96,7 @@ def test_heavy_sinks(tmp_path):
     assert np.abs(b["x"] - 0.05).max() < 1e-3 * RADIUS
 
 
+@pytest.mark.slow
 def test_light_rises_and_bobs(tmp_path):
     case = make_case(tmp_path, end=1.0, write=0.5, density=500)
     run(["hybridInterFoam"], case)
@@ -139,6 +140,7 @@ def circle_draught(ratio, r=RADIUS):
     return d
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("density", [500, 700])
 def test_light_floats_at_archimedes_draught(tmp_path, density):
     """A light cylinder released under water rises, and floats at the
@@ -185,6 +187,7 @@ def drag_curve_speed(d, density, nu, rho=1000.0, g=9.81):
     return u
 
 
+@pytest.mark.slow
 def test_sphere_terminal_speed_3d(tmp_path):
     """A sphere ten cells across (d 10 mm, density 2000) falls in a liquid
     of nu 1e-4 (Re ~ 20): a quarter tank with symmetry planes through its
@@ -221,6 +224,7 @@ def test_sphere_terminal_speed_3d(tmp_path):
     assert abs(error) < 0.2
 
 
+@pytest.mark.slow
 def test_tilted_floating_box_rights_itself(tmp_path):
     """The pressure torque on a body that is not round: a flat box (30 x
     15 mm, density 500, metacentric height 5 mm) put on the surface at 20
@@ -427,6 +431,7 @@ def test_restart_continues_the_body(tmp_path):
     assert np.allclose(sa["velocity"], sb["velocity"], rtol=1e-4, atol=1e-5)
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(shutil.which("mpirun") is None, reason="no mpirun")
 def test_parallel_moves_the_body_as_serial(tmp_path):
     """The body split between two processors (the case's decomposition,

@@ -23,6 +23,9 @@ from foamlib import FoamCase, FoamFieldFile, FoamFile
 
 from conftest import copy_tutorial, read_ledger, run
 
+# The whole module is slow (./Alltest --all runs it): the 3D scenes
+pytestmark = pytest.mark.slow
+
 SCENES = {
     # name: (tank size [m], body shape, end time of -test [s])
     "sphereSplash": ((8.0, 8.0, 12.0), "sphere", 1.2),

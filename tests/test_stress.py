@@ -15,11 +15,13 @@ from hybridcases.splash import make_splash, run_and_check
 CASES = [
     # speed, gamma, maxCo, spacing
     (0.5, 0.25, 0.5, 0.5),
-    (3.0, 0.1, 0.5, 0.25),
+    # the finest particles: 8 times as many (about 40 s)
+    pytest.param(3.0, 0.1, 0.5, 0.25, marks=pytest.mark.slow),
     (10.0, 0.25, 0.5, 0.5),
     (10.0, 0.9, 1.0, 0.5),
     (3.0, 0.5, 1.0, 0.5),
-    (3.0, 0.05, 0.1, 0.5),
+    # maxCo 0.1: five times the steps
+    pytest.param(3.0, 0.05, 0.1, 0.5, marks=pytest.mark.slow),
 ]
 
 

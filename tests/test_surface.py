@@ -162,6 +162,7 @@ def test_splat_conserves_particle_volume(cubes, mode):
                                              rel=1e-12, abs=0)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("mode", MODES)
 def test_sphere_converges(cubes, mode):
     """Volume error falls as the lattice is refined: 8 -> 16 fine cells per
@@ -194,6 +195,7 @@ def test_sphere_converges(cubes, mode):
             errors["8 (16^3, r=2)"][1])
 
 
+@pytest.mark.slow
 def test_particle_sphere_converges_with_the_lattice(cubes):
     """A sphere of particles at the fine spacing, the lattice refined three
     times on one grid (16^3; r = 2, 4, 8: 8, 16, 32 fine cells per radius):
@@ -261,6 +263,7 @@ def split_cube(tmp_path_factory):
     return case
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("mode", MODES)
 def test_non_hex_cells_fall_back_closed(split_cube, mode):
     """Polyhedral cells are not refined: the surface runs through them on
@@ -518,6 +521,7 @@ def mpirun(args, cwd, n, log, timeout=600):
     return out
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(shutil.which("mpirun") is None, reason="no mpirun")
 def test_utility_parallel_equals_serial(surface_case):
     """hybridSurface -parallel on the case decomposed in two (the sphere

@@ -210,6 +210,7 @@ def test_function_object_equals_utility(splash):
         assert np.allclose(fo_points, ut_points, rtol=0, atol=1e-6)
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(shutil.which("mpirun") is None, reason="no mpirun")
 def test_function_object_parallel(tmp_path):
     """The drop splash decomposed in two (x, through the drop) and run with

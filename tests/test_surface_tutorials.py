@@ -19,6 +19,9 @@ from conftest import TUTORIALS, read_ledger, run
 from test_surface import mesh_checks
 from test_surface_fo import png_size
 
+# The whole module is slow (./Alltest --all runs it): surfaces of tutorial runs
+pytestmark = pytest.mark.slow
+
 WRITE_TIMES = [f"{0.05 * i:g}" for i in range(1, 9)]
 
 

@@ -244,6 +244,7 @@ def wall_heights(case):
     return out
 
 
+@pytest.mark.slow
 def test_sloshing_tank_untouched(tmp_path):
     """A sloshing tank with the default cloud: nothing seeded and the wall
     heights interFoam's to 1e-3 (measured 6.6e-6).  With the one-layer
