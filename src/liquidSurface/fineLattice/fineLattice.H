@@ -15,106 +15,18 @@ Class
 Description
     Sparse fine lattice of volume fractions over the active hexahedral cells
     of a mesh: steps 1 and 2 of the three-step liquid surface (interpolate
-    the grid volume fraction, convert particle volumes to volume fractions).
+    the grid volume fraction, convert particle volumes to volume fractions),
+    and their combination, the particles predominating, with the volume
+    matching of its 0.5 level.
 
-    Sparse block structure: every active hex cell carries an (r+1)^3 block
-    of fine nodes at the corners of its r^3 sub-cells, in the cell's own
-    trilinear coordinates.  Nodes on cell faces, edges and points are shared
-    with the neighbour cells through a key made of the coarse point labels
-    and their integer trilinear weights, so the blocks join without cracks
-    on any hex mesh (graded, multi-block, any cell orientation).  Memory and
-    work scale with the number of active cells, not with a bounding box.
-
-    A cell is active when its volume fraction and its corner values
-    (volPointInterpolation of alpha) are not all within pureTolerance
-    (default 1e-6) of 1, nor all within it of 0 (the cell is mixed or a
-    point neighbour differs; a bulk cell a few 1e-7 off 1, as solver output
-    holds, counts as pure), or when it overlaps the support of a particle
-    kernel or is a point neighbour of such a cell.  Every other
-    cell has a constant fine field equal to its coarse value, so no surface
-    can pass through it and nothing is done there.  Active cells that are
-    not hexahedra are not refined but fall back to the coarse field: a
-    centre node with the cell value, joined by tetrahedra to their faces,
-    whose point values are interpolated (bilinear on quads, barycentric on
-    triangles, a centre fan on polygons) on the same subdivision as the
-    faces of hex neighbours, sharing their nodes: the surface runs through
-    them coarsely and without cracks.  They are counted and reported;
-    a particle inside one adds its volume to that cell's coarse liquid.
-
-    Step 1, grid fractions: the fine field is the trilinear interpolant, in
-    each hex cell, of the volPointInterpolation of alpha.  It is continuous
-    (no staircase), a convex average of the cells around (monotone: no new
-    over- or undershoots) and, on uniform meshes, exactly conservative (its
-    dual-volume integral equals the coarse liquid volume); its 0.5 level is
-    exact for a plane interface normal to a grid direction.
-
-    Step 2, particles: each particle's volume is splatted with a tensor
-    quadratic B-spline kernel of spacing s = max(kernelScale d, h), d the
-    particle spacing (cube root of the largest particle volume in the
-    particle's cell and its face neighbours, so particles carrying part
-    volumes blur as widely as their full neighbours), h the fine spacing of
-    its cell; support 1.5 s; a partition of unity on a particle lattice, so
-    packed particles give a flat 1.  It is normalised per particle with
-    the node dual volumes: sum(phi_n V_n) equals the particle volume to
-    round-off.  The kernel must be wider than both lattices: at s = d
-    (kernelScale 1) it is sampled by about three fine nodes per direction
-    and the particle lattice shows through, so the surface stays rough at
-    the scale of the particles however fine the lattice (area +0.45 %,
-    +0.77 %, +1.23 % at 8, 16, 32 fine cells per radius on a sphere of
-    particles); hence the default kernelScale 2.5, whose blur the volume
-    matching below takes back.  Each particle's volume is also spread by a
-    tent of spacing max(d, h) (short tails): the liquid per cell that the
-    volume matching aims at.  A kernel reaches the nodes within its
-    support of the cells that connect to the particle's cell through cells
-    overlapping the supports of its group (the particles of one r-th of
-    the cell per direction), so it does not reach round a wall; the
-    particles of a group share that walk and its node list, and are
-    stored in group order, which makes the splat about 3e6 particles per
-    second per core (bench/surface).
-
-    Combination, the particles predominating: with alphaTotal the cell
-    liquid fraction of grid plus splatted particles and g_total its
-    trilinear point interpolant,
-    \verbatim
-        f = min(1, phi_p + w max(g_total - phi_p, 0))
-    \endverbatim
-    where w (trilinear of 0/1 point values) marks points next to grid
-    liquid.  So f >= phi_p everywhere: the particle fraction is never
-    lowered by the grid, and away from grid liquid the surface is the
-    particles' own.  Where grid and particle liquid meet, g_total (built
-    from their sum, so it has no gap between the blurred grid edge and the
-    sharper particle edge) fills in; f equals the grid interpolant where
-    there are no particles.
-
-    Volume matching (optional, default on): any smooth field's 0.5 level
-    lies inside a curved liquid by about sigma^2/R (sigma the smoothing
-    width, R the radius): several per cent of the volume at 4 cells per
-    radius, for the grid part and for the particle kernels alike.  Every
-    point whose surrounding cells the 0.5 level passes through therefore
-    finds the level theta at which the combined field encloses exactly the
-    liquid of those cells (grid plus the particles' tent splat, not the
-    wide kernels, whose tails would leave the cells and lower the target;
-    bisection on 6^3 trilinear samples per cell, each cell's samples sorted
-    once, the last linear piece solved exactly), and the field is shifted
-    by the trilinear offset 0.5 - theta and kept in [0, 1].  Where the
-    aim is met on a flat stretch of levels (samples in layers with a gap
-    between them, as for a plane on the cell faces), theta is the
-    stretch's middle; around full (empty) cells the aim is kept a
-    round-off inside, so theta is the stretch's end next to the samples:
-    before, round-off chose the end (the sphere scene's flat water at
-    rest: enclosed volume +0.19 %, now +0.09 %).  The 0.5 level
-    then encloses the liquid around every point and stays continuous.
-    Points that touch unrefined cells get no offset, so the blocks agree
-    with the constant fields of the unrefined cells next to them.
-
-    Parallel runs: every processor builds the lattice of its own cells;
-    a particle is also sent to the processors whose bounds its kernel
-    support overlaps (kernels cross processor faces), each kernel is
-    normalised over the processors' nodes together (the partial sums go
-    to the particle's owner and the totals back), the
-    point-neighbour layers and the volume matching of points on processor
-    faces are synchronised (syncTools), so each processor's nodes carry the
-    serial run's values to round-off.
+    Every active hex cell carries an (r+1)^3 block of fine nodes in its own
+    trilinear coordinates, shared with its neighbours by a key of coarse
+    point labels and integer weights; active cells that are not hexahedra
+    keep the coarse field (a centre node joined to their subdivided faces)
+    and take the volume of the particles in them.  doc/surfaces.md ("The
+    fine lattice") gives the method: which cells are active, the splat's
+    kernels and groups, the combination, the volume matching, and parallel
+    runs.
 
 Usage
     \verbatim
@@ -125,7 +37,12 @@ Usage
     \endverbatim
 
 SourceFiles
-    fineLattice.C
+    fineLattice.C           the lattice: active cells, nodes, step 1
+    fineLatticeI.H          corner weights
+    fineLatticeSplat.C      the particles: kernels, groups, step 2
+    fineLatticeFraction.C   the combination of grid and particles
+    fineLatticeMatching.C   the volume matching of the 0.5 level
+    fineLatticeIO.C         the lattice as VTK UnstructuredGrid
 
 \*---------------------------------------------------------------------------*/
 
@@ -160,6 +77,12 @@ public:
 private:
 
     // Private Data
+
+        //- Local hex coordinates (0 or 1) of the corners in OpenFOAM hex
+        //  order
+        static constexpr label hexA[8] = {0, 1, 1, 0, 0, 1, 1, 0};
+        static constexpr label hexB[8] = {0, 0, 1, 1, 0, 0, 1, 1};
+        static constexpr label hexC[8] = {0, 0, 0, 0, 1, 1, 1, 1};
 
         //- The coarse mesh
         const fvMesh& mesh_;
@@ -285,8 +208,75 @@ private:
             {}
         };
 
+        //- The sorted samples of the refined cells of a node field and
+        //  their prefix sums, made once per cell when first asked for
+        //  (the volume matching: a cell serves its eight corner points)
+        class cellSamples
+        {
+            const fineLattice& lattice_;
+            const scalarField& f_;
+            const label ns_;
+            List<scalarField> sorted_;
+            List<scalarField> prefix_;
+            scalarField alongX_;
+            scalarField alongXY_;
+
+        public:
+
+            cellSamples
+            (
+                const fineLattice& lattice,
+                const scalarField& f,
+                const label ns
+            );
+
+            //- The ns^3 samples of refined cell cj in ascending order,
+            //  made if not yet
+            const scalarField& operator()(const label cj);
+
+            //- Those samples, already made
+            const scalarField& sorted(const label cj) const
+            {
+                return sorted_[cj];
+            }
+
+            //- Samples per direction
+            label n() const
+            {
+                return ns_;
+            }
+
+            //- Their prefix sums (ns^3 + 1, from 0)
+            const scalarField& prefix(const label cj) const
+            {
+                return prefix_[cj];
+            }
+        };
+
+        //- The samples of the refined cells around the points on
+        //  processor faces, this processor's part (the volume matching of
+        //  a parallel run), and the target and range summed over them
+        struct coupledSamples
+        {
+            DynamicList<label> points;
+            DynamicList<DynamicList<scalar>> values;
+            DynamicList<DynamicList<scalar>> weights;
+            scalarField target;
+            scalarField fMin;
+            scalarField fMax;
+
+            explicit coupledSamples(const label nPoints)
+            :
+                target(nPoints, Zero),
+                fMin(nPoints, GREAT),
+                fMax(nPoints, -GREAT)
+            {}
+        };
+
 
     // Private Member Functions
+
+        // The lattice (fineLattice.C)
 
         //- Corner point labels of a hex cell in hex order, false if not hex
         bool hexCorners(const label celli, FixedList<label, 8>& c) const;
@@ -312,6 +302,50 @@ private:
 
         //- Build nodes (ids, positions, dual volumes) of the active cells
         void buildNodes();
+
+        //- The refined cells' blocks of nodes, shared through their keys
+        void buildHexNodes();
+
+        //- The centre nodes and face nodes of the non-hex active cells,
+        //  and their tetrahedra
+        void buildNonHexNodes();
+
+        //- The node dual volumes (an eighth of each sub-cell per corner)
+        void buildDualVolumes();
+
+        //- Index of every cell into cells() (-1: not refined)
+        labelList refinedIndex() const;
+
+        //- Point values of a volume fraction: those made by the
+        //  constructor when it is the constructor's field (which must not
+        //  change in between), else interpolated
+        tmp<scalarField> pointValues(const volScalarField& alpha) const;
+
+        //- Set the centre nodes of the non-hex cells to cell values
+        void setCentres(const scalarField& cellValues, scalarField& f) const;
+
+        //- Evaluate point values trilinearly on the nodes (non-hex cells:
+        //  bilinear or barycentric on their faces, averages at the centres)
+        void pointsToNodes(const scalarField& pointValues, scalarField& f)
+            const;
+
+
+        // The particles (fineLatticeSplat.C)
+
+        //- Store the particles with their kernel and tent spacings, in
+        //  kernel groups, and the cells' bounding boxes for their walks
+        void setParticles
+        (
+            const UList<point>& particlePositions,
+            const labelUList& particleCell,
+            const scalarField& particleVolumes,
+            const scalar kernelScale
+        );
+
+        //- Activate the cells within reach of a particle kernel (and the
+        //  cells of the particles in non-hex cells) and one layer of
+        //  point neighbours around them
+        void activateParticleCells();
 
         //- Store the particles (in a parallel run: and those of the other
         //  processors in reach)
@@ -377,18 +411,70 @@ private:
             walkScratch& scratch
         ) const;
 
-        //- Point values of a volume fraction: those made by the
-        //  constructor when it is the constructor's field (which must not
-        //  change in between), else interpolated
-        tmp<scalarField> pointValues(const volScalarField& alpha) const;
 
-        //- Set the centre nodes of the non-hex cells to cell values
-        void setCentres(const scalarField& cellValues, scalarField& f) const;
 
-        //- Evaluate point values trilinearly on the nodes (non-hex cells:
-        //  bilinear or barycentric on their faces, averages at the centres)
-        void pointsToNodes(const scalarField& pointValues, scalarField& f)
-            const;
+        // The combination (fineLatticeFraction.C)
+
+        //- The cell liquid fraction of grid plus splatted particles
+        //  (boundary values: alpha's plus the particle liquid of the next
+        //  cell), and per refined cell the liquid with the particles' tent
+        //  splat, which the volume matching aims at
+        tmp<volScalarField> totalFraction
+        (
+            const volScalarField& alpha,
+            const scalarField& fp,
+            const scalarField& ft,
+            scalarField& targetLiquid
+        ) const;
+
+        //- The combined fraction: the particle fraction fp, and the grid
+        //  interpolant of alphaTotal where it is higher next to grid liquid
+        tmp<scalarField> combine
+        (
+            const volScalarField& alpha,
+            const volScalarField& alphaTotal,
+            const scalarField& fp
+        ) const;
+
+
+        // The volume matching (fineLatticeMatching.C)
+
+        //- Shift the combined fraction f by the trilinear offset of the
+        //  point levels that enclose the liquid of the cells around them
+        void matchVolumes
+        (
+            const labelList& refinedIndex,
+            const scalarField& targetLiquid,
+            scalarField& f
+        ) const;
+
+        //- The offset 0.5 - theta of a point none of whose cells is on
+        //  another processor: theta the level at which the field encloses
+        //  the target liquid of the point's cells (0: no cell is cut)
+        scalar pointShift
+        (
+            const label pointi,
+            const labelList& refinedIndex,
+            const scalarField& targetLiquid,
+            const scalarField& cellLow,
+            const scalarField& cellHigh,
+            cellSamples& samples,
+            DynamicList<label>& idx0,
+            DynamicList<label>& idx1,
+            DynamicList<label>& idxMid
+        ) const;
+
+        //- The offsets of the points on processor faces: the same
+        //  bisection on every processor holding the point, its sums
+        //  summed over them
+        void coupledShifts
+        (
+            const bitSet& coupled,
+            const labelList& coupledRefined,
+            const label ns,
+            coupledSamples& cs,
+            scalarField& shift
+        ) const;
 
 
 public:
@@ -608,6 +694,10 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#include "fineLatticeI.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
