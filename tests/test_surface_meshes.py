@@ -181,9 +181,9 @@ WRITE_TIMES = ("0.025", "0.05")
 def snappy_sphere(tmp_path_factory):
     """tests/cases/snappySphere3D meshed (blockMesh, snappyHexMesh) and run
     (hybridInterFoam, then hybridSurface on every write time).  The mesh
-    is snappyHexMesh's castellated one (cut and refined, not snapped): on
-    the snapped sphere stock interFoam diverges too, at the second or
-    third time step, in air cells over the sphere (not looked into)."""
+    is snappyHexMesh's castellated one (cut and refined, not snapped):
+    snapped, it has cells of small determinant and concave cells, and
+    stock interFoam diverges on it too (the case's snappyHexMeshDict)."""
     case = tmp_path_factory.mktemp("snappy") / "snappySphere3D"
     shutil.copytree(SNAPPY, case)
     shutil.copytree(case / "0.orig", case / "0")
