@@ -412,7 +412,6 @@ private:
         ) const;
 
 
-
         // The combination (fineLatticeFraction.C)
 
         //- The cell liquid fraction of grid plus splatted particles
@@ -448,9 +447,10 @@ private:
             scalarField& f
         ) const;
 
-        //- The offset 0.5 - theta of a point none of whose cells is on
-        //  another processor: theta the level at which the field encloses
-        //  the target liquid of the point's cells (0: no cell is cut)
+        //- The offset 0.5 - theta of a point whose cells are all refined
+        //  and on this processor: theta the level at which the field
+        //  encloses the target liquid of the point's cells (0: the 0.5
+        //  level passes through none of them)
         scalar pointShift
         (
             const label pointi,
