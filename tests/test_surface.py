@@ -21,58 +21,12 @@ import numpy as np
 import pytest
 
 from conftest import run
-
-FOAM_HEADER = (
-    "FoamFile {{ version 2.0; format ascii; class dictionary; "
-    "object {}; }}\n"
-)
-
-CONTROL = """application hybridSurface;
-startFrom startTime; startTime 0; stopAt endTime; endTime 1; deltaT 1;
-writeControl timeStep; writeInterval 1; writeFormat ascii;
-writePrecision 12; timeFormat general; timePrecision 6;
-"""
-
-SCHEMES = """ddtSchemes { default Euler; }
-gradSchemes { default Gauss linear; }
-divSchemes { default none; }
-laplacianSchemes { default Gauss linear corrected; }
-interpolationSchemes { default linear; }
-snGradSchemes { default corrected; }
-"""
-
-BLOCKMESH = """vertices ((0 0 0) (1 0 0) (1 1 0) (0 1 0)
-          (0 0 1) (1 0 1) (1 1 1) (0 1 1));
-blocks (hex (0 1 2 3 4 5 6 7) ({n} {n} {n}) simpleGrading (1 1 1));
-boundary
-(
-    walls
-    {{
-        type wall;
-        faces ((0 3 2 1) (4 5 6 7) (0 1 5 4) (2 3 7 6) (0 4 7 3) (1 2 6 5));
-    }}
-);
-"""
+from hybridcases.surface import FOAM_HEADER, make_cube
 
 RADIUS = 0.25
 CENTRE = np.array([0.503, 0.497, 0.511])
 SPHERE_VOLUME = 4.0 / 3.0 * np.pi * RADIUS**3
 SPHERE_AREA = 4.0 * np.pi * RADIUS**2
-
-
-def make_cube(case, n):
-    """A unit cube of n^3 hex cells (blockMesh), no fields."""
-    system = Path(case) / "system"
-    system.mkdir(parents=True)
-    for name, body in (
-        ("controlDict", CONTROL),
-        ("fvSchemes", SCHEMES),
-        ("fvSolution", ""),
-        ("blockMeshDict", BLOCKMESH.format(n=n)),
-    ):
-        (system / name).write_text(FOAM_HEADER.format(name) + body)
-    run(["blockMesh"], cwd=case)
-    return Path(case)
 
 
 @pytest.fixture(scope="module")

@@ -26,8 +26,8 @@ from pathlib import Path
 import pytest
 
 from conftest import run
-from test_surface import FOAM_HEADER, RADIUS, make_cube
-from test_surface_meshes import make_dual_box
+from hybridcases.surface import FOAM_HEADER, make_cube, make_dual_box
+from test_surface import RADIUS
 
 DIGESTS = Path(__file__).resolve().parent / "surface_digests.json"
 SETTINGS = "refinement 2;\nwriteLattice true;\n"
@@ -105,6 +105,7 @@ def test_surface_files_bit_for_bit(tmp_path):
 
 
 if __name__ == "__main__":
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
     if sys.argv[1:] != ["--record"]:
         sys.exit(__doc__)
     import tempfile

@@ -6,8 +6,9 @@ field.  polyDualMesh of a box makes such cells along its edges (and on
 some of its faces): a particle in one of them that is not otherwise an
 active cell used to be written to index -1 of the list of non-hex cells
 (hybridSurface died with "double free or corruption").  The cases are
-made here, in temporary folders; the particles are written as the solver
-writes them (positions with their cells, -1: found on reading).
+made in temporary folders (python/hybridcases/surface.py); the particles
+are written as the solver writes them (positions with their cells, -1:
+found on reading).
 """
 
 import re
@@ -19,108 +20,8 @@ import numpy as np
 import pytest
 
 from conftest import read_ledger, run
-from test_surface import FOAM_HEADER, NUMBER, make_cube, mesh_checks
-
-ALPHA = """dimensions [0 0 0 0 0 0 0];
-internalField uniform 0;
-boundaryField {{ {patch} {{ type zeroGradient; }} }}
-"""
-
-SETFIELDS = """defaultFieldValues (volScalarFieldValue alpha.water 0);
-regions
-(
-    boxToCell
-    {{
-        box (-1 -1 -1) (2 {depth} 2);
-        fieldValues (volScalarFieldValue alpha.water 1);
-    }}
-);
-"""
-
-N = 12
-DEPTH = 0.3
-# setFields fills the dual cells whose centres (the points i/N of the box
-# before polyDualMesh) lie below DEPTH: the water ends on the dual faces
-# half way to the next point
-POOL_TOP = (np.floor(DEPTH * N) + 0.5) / N
-
-
-def write_cloud(case, time, positions, volumes, cloud="sphCloud"):
-    """positions (with cell -1: located on reading) and volume of a cloud
-    in <time>/lagrangian/<cloud>, as the solver writes them, and the
-    cloud's uniform properties saying that the positions are to be read
-    (geometry positions; without them the reader looks for coordinates)."""
-    folder = Path(case) / time / "lagrangian" / cloud
-    folder.mkdir(parents=True)
-    header = (
-        "FoamFile {{ version 2.0; format ascii; class {cls}; "
-        "location \"{loc}\"; object {obj}; }}\n"
-    )
-    uniform = Path(case) / time / "uniform" / "lagrangian" / cloud
-    uniform.mkdir(parents=True)
-    (uniform / "cloudProperties").write_text(
-        header.format(cls="dictionary", loc=str(uniform.relative_to(case)),
-                      obj="cloudProperties")
-        + "geometry positions;\n"
-    )
-    loc = f"{time}/lagrangian/{cloud}"
-    lines = "\n".join(f"({x:.9g} {y:.9g} {z:.9g}) -1"
-                      for x, y, z in positions)
-    (folder / "positions").write_text(
-        header.format(cls="Cloud<passiveParticle>", loc=loc, obj="positions")
-        + f"{len(positions)}\n(\n{lines}\n)\n"
-    )
-    values = " ".join(f"{v:.12g}" for v in volumes)
-    (folder / "volume").write_text(
-        header.format(cls="scalarField", loc=loc, obj="volume")
-        + f"{len(volumes)}({values})\n"
-    )
-
-
-def edge_and_ball_particles(n):
-    """Particles on a unit box of n^3 cells before polyDualMesh: a row in
-    the air along the top edge (y = z = 1) and a row under the pool along
-    the floor edge (y = z = 0), in the edge cells of the dual mesh (which
-    are polyhedra, a quarter cell thick), and a ball in the air over the
-    middle, in hexahedra.  Volumes: the particle spacing cubed."""
-    dp = 1.0 / (4 * n)
-    inset = 0.3 / n       # inside the edge cells (1/(2n) thick)
-    xs = np.arange(0.2, 0.8, dp)
-    top = [(x, 1 - inset, 1 - inset) for x in xs]
-    floor = [(x, inset, inset) for x in xs]
-    centre = np.array([0.5, 0.65, 0.5])
-    k = np.arange(-6, 7) * dp
-    grid = np.stack(np.meshgrid(k, k, k, indexing="ij"), -1).reshape(-1, 3)
-    ball = [tuple(centre + g) for g in grid if np.linalg.norm(g) < 6 * dp]
-    positions = top + floor + ball
-    return positions, [dp**3] * len(positions), len(top) + len(floor)
-
-
-def make_dual_box(case):
-    """A unit box of 12^3 hex cells through polyDualMesh 60: a pool of
-    depth 0.3 (setFields) and particles at time 0 in edge cells (above
-    and below the water surface, away from the interface) and in a ball
-    over the pool.  The case, its number of polyhedra, the particle
-    volume and the number of particles in edge cells."""
-    n = N
-    case = make_cube(case, n)
-    run(["polyDualMesh", "60", "-overwrite"], cwd=case)
-    check = run(["checkMesh"], cwd=case)
-    polyhedra = int(re.search(r"polyhedra:\s+(\d+)", check.output).group(1))
-    assert polyhedra > 0
-    (case / "0").mkdir()
-    (case / "0/alpha.water").write_text(
-        FOAM_HEADER.format("alpha.water").replace(
-            "class dictionary", "class volScalarField")
-        + ALPHA.format(patch="walls")
-    )
-    (case / "system/setFieldsDict").write_text(
-        FOAM_HEADER.format("setFieldsDict") + SETFIELDS.format(depth=DEPTH)
-    )
-    run(["setFields"], cwd=case)
-    positions, volumes, n_edge = edge_and_ball_particles(n)
-    write_cloud(case, "0", positions, volumes)
-    return case, polyhedra, np.sum(volumes), n_edge
+from hybridcases.surface import FOAM_HEADER, POOL_TOP, make_dual_box
+from test_surface import NUMBER, mesh_checks
 
 
 @pytest.fixture(scope="module")

@@ -38,10 +38,9 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 PROJECT = HERE.parents[1]
-sys.path.insert(0, str(PROJECT / "tests"))
+sys.path.insert(0, str(PROJECT / "python"))
 
-from test_surface import make_cube  # noqa: E402
-from test_surface_meshes import make_dual_box  # noqa: E402
+from hybridcases.surface import make_cube, make_dual_box  # noqa: E402
 
 UNIT = PROJECT / "tests" / "unit"
 CASES = PROJECT / "tests" / "cases"

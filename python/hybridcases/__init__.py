@@ -5,6 +5,8 @@
 - ``hybridcases.restart``: interrupted and restarted runs
 - ``hybridcases.terminal``: the terminal-speed case of a falling sphere
 - ``hybridcases.ball``: the 2D ball of the splash-accuracy study
+- ``hybridcases.surface``: the unit cube and the polyDualMesh box of the
+  liquid surface tests
 
 Importable once ``python/`` is on ``sys.path``: tests/conftest.py and the
 bench scripts put it there.
