@@ -1,13 +1,15 @@
 """Bad input in constant/sphCloudProperties: hybridInterFoam stops at
 start-up with a fatal error naming the file and the entry, exits non-zero,
 and writes nothing.  Also: settings that can never seed are warned about,
-and 'active false' runs as interFoam does."""
+and 'active false' runs as interFoam does.  An initial alpha that is not a
+volume fraction is refused in the same way (issue 14, item 2)."""
 
 import shutil
 from pathlib import Path
 
+import numpy as np
 import pytest
-from foamlib import FoamFile
+from foamlib import FoamCase, FoamFieldFile, FoamFile
 
 from conftest import run
 
@@ -133,3 +135,59 @@ def test_inactive_cloud_is_interFoam(splash, tmp_path):
     y = np.asarray(b["alpha.water"].internal_field)
     assert np.abs(x - y).max() <= 1e-12
     assert not (splash / str(a.name) / "lagrangian").exists()
+
+
+def time_names(case):
+    return sorted(p.name for p in case.iterdir() if p.name[0].isdigit()
+                  and p.suffix != ".orig")
+
+
+def set_pool_alpha(case, value):
+    """alpha.water = value in the left half of the pool's bottom 0.03 m
+    (6 rows of 20 cells of the 40 x 40 mesh)."""
+    f = FoamFieldFile(case / "0" / "alpha.water")
+    a = np.asarray(f.internal_field, dtype=float).copy()
+    a[[j * 40 + i for j in range(6) for i in range(20)]] = value
+    f.internal_field = a
+
+
+def test_initial_alpha_out_of_bounds(splash):
+    """alpha.water of -1 in part of the pool: before, the repair pulled the
+    field down to -3.2 and the run went on (exit 0); now a fatal error at
+    start-up naming the field, its file and the worst cell."""
+    set_pool_alpha(splash, -1)
+    result = run(["hybridInterFoam"], splash, check=False, timeout=60)
+    assert result.returncode == 1, result.tail()
+    assert "FOAM FATAL" in result.output
+    for word in ("0/alpha.water", "120 cells outside [0, 1]",
+                 "the worst: cell 0 ", "alpha.water = -1",
+                 "initialAlphaTolerance"):
+        assert word in result.output, (word, result.tail())
+    assert "Time = " not in result.output
+    assert time_names(splash) == ["0"]
+
+
+def test_initial_alpha_tolerance_is_checked(splash):
+    FoamCase(splash).control_dict["initialAlphaTolerance"] = 1
+    result = run(["hybridInterFoam"], splash, check=False, timeout=60)
+    assert result.returncode == 1
+    assert "FOAM FATAL IO ERROR" in result.output
+    assert "initialAlphaTolerance" in result.output
+    assert "controlDict" in result.output
+
+
+def test_unsettled_alpha_repair_is_reported(splash):
+    """Let alpha -0.9 through the start-up check: the repair cannot settle
+    it, and every step says so, naming the worst cell, instead of silently
+    shortening the time step."""
+    set_pool_alpha(splash, -0.9)
+    control = FoamCase(splash).control_dict
+    control["initialAlphaTolerance"] = 0.95
+    control["endTime"] = 0.001
+    result = run(["hybridInterFoam"], splash, timeout=120)
+    steps = result.output.count("\nTime = ")
+    warned = result.output.count("passes of the alpha repair")
+    print(f"{steps} steps, {warned} warnings")
+    assert steps > 0 and warned == steps
+    assert "cells outside [0, 1] by more than 1e-06" in result.output
+    assert "shorten the time step" in result.output

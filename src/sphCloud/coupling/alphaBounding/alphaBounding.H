@@ -134,6 +134,18 @@ public:
 
     // Member Functions
 
+        //- Passes over the cells outside the bounds
+        label nPasses() const
+        {
+            return nPasses_;
+        }
+
+        //- Departures from [0, 1] up to this are left alone
+        scalar tolerance() const
+        {
+            return tolerance_;
+        }
+
         //- Repair alpha in place (and its boundary conditions); returns the
         //- number of cell repairs made on all processors
         label correct(volScalarField& alpha) const;

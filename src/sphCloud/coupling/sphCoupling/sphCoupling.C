@@ -7,6 +7,7 @@
 #include "PstreamReduceOps.H"
 #include "clockValue.H"
 #include "entryCheck.H"
+#include "alphaBoundsCheck.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -389,6 +390,25 @@ bool Foam::sphCoupling::boundAlpha(volScalarField& alpha) const
             << gMin(alpha.primitiveField())
             << "  Max(" << alpha.name() << ") = "
             << gMax(alpha.primitiveField()) << endl;
+
+        // What the passes did not settle beyond the bound the repair is
+        // for (1e-6, or its tolerance if larger): not MULES's overshoot
+        // but a field the repair only spreads, the time step falling
+        const alphaBoundsCheck left
+        (
+            alpha,
+            max(bounding_->tolerance(), scalar(1e-6))
+        );
+        if (left.nCells())
+        {
+            WarningInFunction
+                << "After " << bounding_->nPasses() << " passes of the"
+                << " alpha repair at time " << mesh_.time().timeName()
+                << ", " << left << nl
+                << "    The repair spreads such departures over more cells"
+                << " every step; the velocities they cause shorten the time"
+                << " step (the Courant number above)" << endl;
+        }
     }
 
     return nRepairs > 0;

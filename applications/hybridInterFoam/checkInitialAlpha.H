@@ -1,0 +1,29 @@
+// The start time's alpha must be a volume fraction: a cell outside [0, 1]
+// by more than initialAlphaTolerance (system/controlDict, default 1e-2;
+// MULES leaves departures of 1e-6 to 1e-3 at most) is a fatal error naming
+// the field and the worst cell.  Run before anything repairs or moves
+// alpha: the conservative repair would spread a gross error through the
+// whole field, step after step.
+{
+    const dictionary& controls = runTime.controlDict();
+    const scalar tolerance =
+        controls.getOrDefault<scalar>("initialAlphaTolerance", 1e-2);
+
+    if (!(tolerance >= 0 && tolerance < 1))
+    {
+        FatalIOErrorInFunction(controls)
+            << "Entry 'initialAlphaTolerance' must lie in [0, 1), found "
+            << tolerance << exit(FatalIOError);
+    }
+
+    const alphaBoundsCheck check(alpha1, tolerance);
+
+    if (check.nCells())
+    {
+        FatalErrorInFunction
+            << "In " << alpha1.objectPath() << ", " << check << nl
+            << "    A volume fraction lies in [0, 1]: correct the field"
+            << " (or raise initialAlphaTolerance in "
+            << controls.name() << ")" << exit(FatalError);
+    }
+}
