@@ -4,6 +4,7 @@ and writes nothing.  Also: settings that can never seed are warned about,
 and 'active false' runs as interFoam does.  An initial alpha that is not a
 volume fraction is refused in the same way (issue 14, item 2)."""
 
+import re
 import shutil
 from pathlib import Path
 
@@ -12,6 +13,7 @@ import pytest
 from foamlib import FoamCase, FoamFieldFile, FoamFile
 
 from conftest import run
+from test_bad_input import digest
 
 CASE = Path(__file__).resolve().parent / "cases" / "dropSplash2D"
 
@@ -191,3 +193,157 @@ def test_unsettled_alpha_repair_is_reported(splash):
     assert steps > 0 and warned == steps
     assert "cells outside [0, 1] by more than 1e-06" in result.output
     assert "shorten the time step" in result.output
+
+
+# Restart data (issue 14, item 4): the drop splash written at 0.01 with
+# particles in flight, restarted from there with one field broken.
+
+WRITTEN = 0.01
+
+
+@pytest.fixture(scope="module")
+def flying_base(tmp_path_factory):
+    case = tmp_path_factory.mktemp("restart") / "dropSplash2D"
+    shutil.copytree(CASE, case)
+    shutil.copytree(case / "0.orig", case / "0")
+    run(["blockMesh"], case)
+    run(["setFields"], case)
+    control = FoamCase(case).control_dict
+    control["endTime"] = WRITTEN
+    control["writeInterval"] = WRITTEN
+    out = run(["hybridInterFoam"], case, timeout=300).output
+    n = int(re.findall(r"^Cloud sphCloud: particles = (\d+)", out,
+                       flags=re.M)[-1])
+    assert n > 100, n
+    control["endTime"] = 2 * WRITTEN
+    control["startFrom"] = "latestTime"
+    return case
+
+
+@pytest.fixture
+def flying(flying_base, tmp_path):
+    case = tmp_path / "flying"
+    shutil.copytree(flying_base, case)
+    return case
+
+
+def cloud_file(case, name):
+    return case / str(WRITTEN) / "lagrangian" / "sphCloud" / name
+
+
+def edit_particle(case, name, index, edit):
+    """Replace the line of particle index in a cloud field file (ASCII
+    list, one particle a line) by edit(line)."""
+    path = cloud_file(case, name)
+    lines = path.read_text().splitlines()
+    first = next(i for i, line in enumerate(lines) if line == "(") + 1
+    lines[first + index] = edit(lines[first + index])
+    path.write_text("\n".join(lines) + "\n")
+
+
+def drop_particle(case, name):
+    """Remove the last particle of one field file (its count too)."""
+    path = cloud_file(case, name)
+    lines = path.read_text().splitlines()
+    first = next(i for i, line in enumerate(lines) if line == "(")
+    lines[first - 1] = str(int(lines[first - 1]) - 1)
+    last = next(i for i in range(len(lines) - 1, 0, -1) if lines[i] == ")")
+    del lines[last - 1]
+    path.write_text("\n".join(lines) + "\n")
+
+
+def set_binary_nan(name, index):
+    """Write a vector field of the cloud in binary (raw doubles, which can
+    hold a NaN) with particle index's x component NaN."""
+    def breakage(case):
+        path = cloud_file(case, name)
+        text = path.read_text()
+        body = text[text.index("\n(\n") + 3:text.rindex("\n)")]
+        values = np.array([[float(x) for x in line.strip("()").split()]
+                           for line in body.splitlines()])
+        values[index, 0] = np.nan
+        head = text[:text.index("\n(\n")].replace(
+            "format      ascii;", "format      binary;")
+        path.write_bytes(head.encode() + b"\n(" + values.tobytes() + b")\n")
+    return breakage
+
+
+def set_cell(case):
+    edit_particle(case, "coordinates", 7,
+                  lambda line: re.sub(r"\) \d+ ", ") 99999 ", line))
+
+
+def set_tet_point(case):
+    edit_particle(case, "coordinates", 7,
+                  lambda line: re.sub(r" \d+$", " 7", line))
+
+
+def set_value(name, value):
+    def breakage(case):
+        edit_particle(case, name, 7, lambda line: value)
+    return breakage
+
+
+RESTART_CASES = {
+    # breakage: (what is broken, words the error must name)
+    "cell outside the mesh": (
+        set_cell, ["coordinates", "particle 7 ", "cell 99999"]),
+    "tet point outside its face": (
+        set_tet_point, ["coordinates", "particle 7 ", "tet point 7"]),
+    "huge velocity": (
+        set_value("U", "(1e300 0 0)"),
+        ["lagrangian/sphCloud/U", "particle 7 ", "1e+300",
+         "speed of sound"]),
+    "velocity not a number": (
+        set_binary_nan("U", 7),
+        ["lagrangian/sphCloud/U", "particle 7 ", "not finite"]),
+    "negative volume": (
+        set_value("volume", "-1e-8"),
+        ["lagrangian/sphCloud/volume", "particle 7 ", "not positive"]),
+    "zero density": (
+        set_value("rho", "0"),
+        ["lagrangian/sphCloud/rho", "particle 7 ", "not positive"]),
+    "negative age": (
+        set_value("age", "-1"),
+        ["lagrangian/sphCloud/age", "particle 7 ", "negative"]),
+    "negative time in liquid": (
+        set_value("liquidTime", "-1"),
+        ["lagrangian/sphCloud/liquidTime", "particle 7 ", "negative"]),
+    "airborne flag 2": (
+        set_value("airborne", "2"),
+        ["lagrangian/sphCloud/airborne", "particle 7 ", "neither 0 nor 1"]),
+    "volume one short": (
+        lambda case: drop_particle(case, "volume"),
+        ["lagrangian/sphCloud/volume", "holds"]),
+    "time in liquid one short": (
+        lambda case: drop_particle(case, "liquidTime"),
+        ["lagrangian/sphCloud/liquidTime", "holds"]),
+    "origId one short": (
+        lambda case: drop_particle(case, "origId"),
+        ["lagrangian/sphCloud/origId", "holds"]),
+}
+
+
+@pytest.mark.parametrize("name", sorted(RESTART_CASES))
+def test_bad_restart_data(flying, name):
+    breakage, words = RESTART_CASES[name]
+    breakage(flying)
+    before = digest(flying)
+    result = run(["hybridInterFoam"], flying, check=False, timeout=120,
+                 log="log.broken")
+    # An error, not a signal
+    assert result.returncode == 1, (result.returncode, result.tail())
+    assert "FOAM FATAL" in result.output
+    for word in words:
+        assert word in result.output, (word, result.tail())
+    assert "Time = " not in result.output
+    assert digest(flying) == before
+    assert time_names(flying) == ["0", str(WRITTEN)]
+
+
+def test_restart_data_intact(flying):
+    """The same case restarted unbroken runs on (the checks pass valid
+    data)."""
+    FoamCase(flying).control_dict["endTime"] = WRITTEN + 0.002
+    out = run(["hybridInterFoam"], flying, timeout=120).output
+    assert re.search(r"^Cloud sphCloud: \d+ particles", out, flags=re.M)

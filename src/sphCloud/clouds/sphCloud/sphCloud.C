@@ -18,6 +18,7 @@ License
 #include "sphCloud.H"
 #include "PstreamReduceOps.H"
 #include "entryCheck.H"
+#include "IOField.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -117,6 +118,111 @@ void Foam::sphCloud::readOutflow()
 }
 
 
+void Foam::sphCloud::checkParticles() const
+{
+    // The file the particles' places came from (the old format's
+    // positions were located in the mesh as they were read)
+    IOobject coordIO(fieldIOobject("coordinates", IOobject::MUST_READ));
+    const fileName placeFile
+    (
+        coordIO.typeHeaderOk<regIOobject>(false)
+      ? coordIO.objectPath()
+      : fieldIOobject("positions", IOobject::MUST_READ).objectPath()
+    );
+
+    auto file = [this](const word& field)
+    {
+        return fieldIOobject(field, IOobject::MUST_READ).objectPath();
+    };
+
+    auto finite = [](const vector& v)
+    {
+        return
+            std::isfinite(v.x()) && std::isfinite(v.y())
+         && std::isfinite(v.z());
+    };
+
+    const cellList& cells = mesh_.cells();
+    const faceList& faces = mesh_.faces();
+
+    label i = 0;
+    for (const sphParcel& p : *this)
+    {
+        const label celli = p.cell();
+        const label facei = p.tetFace();
+        const label pti = p.tetPt();
+        const barycentric& b = p.coordinates();
+
+        string wrong;
+        fileName where(placeFile);
+
+        if (celli < 0 || celli >= mesh_.nCells())
+        {
+            wrong = "cell " + Foam::name(celli) + " is not in the mesh of "
+                + Foam::name(mesh_.nCells()) + " cells";
+        }
+        else if (!cells[celli].found(facei))
+        {
+            wrong = "tet face " + Foam::name(facei) + " is not a face of"
+                " cell " + Foam::name(celli);
+        }
+        else if (pti < 1 || pti > faces[facei].size() - 2)
+        {
+            wrong = "tet point " + Foam::name(pti) + " is not one of face "
+                + Foam::name(facei) + " (1 to "
+                + Foam::name(faces[facei].size() - 2) + ")";
+        }
+        else if
+        (
+            !std::isfinite(b.a()) || !std::isfinite(b.b())
+         || !std::isfinite(b.c()) || !std::isfinite(b.d())
+         || mag(b.a() + b.b() + b.c() + b.d() - 1) > 1e-3
+        )
+        {
+            wrong = "barycentric coordinates do not sum to 1";
+        }
+        else if (!finite(p.U()))
+        {
+            where = file("U");
+            wrong = "its velocity is not finite";
+        }
+        else if (!std::isfinite(p.volume()) || !(p.volume() > 0))
+        {
+            where = file("volume");
+            wrong = "its volume " + Foam::name(p.volume())
+                + " is not positive";
+        }
+        else if (!std::isfinite(p.rho()) || !(p.rho() > 0))
+        {
+            where = file("rho");
+            wrong = "its density " + Foam::name(p.rho())
+                + " is not positive";
+        }
+        else if (!std::isfinite(p.age()) || p.age() < 0)
+        {
+            where = file("age");
+            wrong = "its age " + Foam::name(p.age()) + " is negative";
+        }
+        else if (!std::isfinite(p.liquidTime()) || p.liquidTime() < 0)
+        {
+            where = file("liquidTime");
+            wrong = "its time in liquid " + Foam::name(p.liquidTime())
+                + " is negative";
+        }
+
+        if (!wrong.empty())
+        {
+            FatalErrorInFunction
+                << where << ": particle " << i << " of the " << size()
+                << " of cloud " << name() << ": " << wrong.c_str()
+                << exit(FatalError);
+        }
+
+        ++i;
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::sphCloud::sphCloud
@@ -149,6 +255,7 @@ Foam::sphCloud::sphCloud
     if (readFields)
     {
         sphParcel::readFields(*this);
+        checkParticles();
         readOutflow();
     }
 }

@@ -173,6 +173,13 @@ class sphCloud
         //- Read the outflow totals of the current time, if written
         void readOutflow();
 
+        //- FatalError naming the file and the particle if a particle read
+        //  at the start is not one the run can continue: its cell, tet
+        //  face or tet point not in the mesh, a value not finite, its
+        //  volume or density not positive, its age or time in liquid
+        //  negative
+        void checkParticles() const;
+
 
 public:
 

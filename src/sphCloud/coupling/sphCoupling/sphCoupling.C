@@ -86,6 +86,8 @@ Foam::sphCoupling::sphCoupling
         )
     );
 
+    checkParticleSpeeds();
+
     if (Pstream::parRun())
     {
         halo_.reset
@@ -125,6 +127,33 @@ Foam::wordList Foam::sphCoupling::subModelCoeffsNames()
         sphBodyInteractionModel::dictionaryConstructorTablePtr_->toc()
     );
     return coeffsNames(models);
+}
+
+
+void Foam::sphCoupling::checkParticleSpeeds() const
+{
+    const scalar c = dynamics_->properties().c();
+
+    label i = 0;
+    for (const sphParcel& p : cloud_)
+    {
+        // The largest component first: no square of a huge speed
+        const scalar largest = cmptMax(cmptMag(p.U()));
+        if (largest > c || mag(p.U()) > c)
+        {
+            FatalErrorInFunction
+                << cloud_.fieldIOobject("U", IOobject::NO_READ).objectPath()
+                << ": particle " << i << " of the " << cloud_.size()
+                << " of cloud " << cloud_.name() << ": its speed "
+                << (largest > c ? largest : mag(p.U()))
+                << " m/s is above the speed of sound c = " << c
+                << " m/s of sphDynamics (Uref/maxMach), which the SPH"
+                << " sub-step is made for" << nl
+                << "    If the speed is real, give a larger Uref or c in "
+                << cloud_.dict().objectPath() << exit(FatalError);
+        }
+        ++i;
+    }
 }
 
 

@@ -164,6 +164,10 @@ class sphCoupling
         //  body interaction model there is (valid in subModels)
         static wordList subModelCoeffsNames();
 
+        //- FatalError naming the file and the particle if a particle read
+        //  at the start moves faster than the SPH speed of sound
+        void checkParticleSpeeds() const;
+
         //- Advance the particles by SPH over deltaT and track them
         void advanceParticles(const scalar deltaT);
 

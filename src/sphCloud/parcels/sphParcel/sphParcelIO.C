@@ -94,52 +94,90 @@ Foam::sphParcel::sphParcel
 
 void Foam::sphParcel::readFields(Cloud<sphParcel>& c)
 {
-    const bool valid = c.size();
+    // A field is read when the cloud has particles, or when its file is
+    // there: a field of particles whose places are missing is an error,
+    // not an empty cloud.  Each must hold one value per particle.
+    auto fieldIO = [&c](const word& name)
+    {
+        IOobject io(c.fieldIOobject(name, IOobject::MUST_READ));
+        if (!c.size() && !io.typeHeaderOk<regIOobject>(false))
+        {
+            io.readOpt() = IOobject::NO_READ;
+        }
+        return io;
+    };
+    auto checkSize = [&c](const regIOobject& field, const label n)
+    {
+        if (n != c.size())
+        {
+            FatalErrorInFunction
+                << field.objectPath() << " holds " << n << " values for the "
+                << c.size() << " particles of cloud " << c.name()
+                << " (the particles placed by its coordinates or positions)"
+                << exit(FatalError);
+        }
+    };
+    auto read = [](const IOobject& io)
+    {
+        return io.readOpt() == IOobject::MUST_READ;
+    };
 
-    particle::readFields(c);
+    // Foam::particle's own fields, as particle::readFields reads them (an
+    // older cloud may have neither)
+    IOobject procIO(fieldIO("origProcId"));
+    IOobject idIO(fieldIO("origId"));
+    const bool hasOrig =
+        procIO.typeHeaderOk<regIOobject>(false)
+     || idIO.typeHeaderOk<regIOobject>(false);
+    IOField<label> origProcId(procIO, hasOrig && read(procIO));
+    IOField<label> origId(idIO, hasOrig && read(idIO));
+    if (hasOrig)
+    {
+        checkSize(origProcId, origProcId.size());
+        checkSize(origId, origId.size());
+    }
 
-    IOField<vector> U(c.fieldIOobject("U", IOobject::MUST_READ), valid);
-    c.checkFieldIOobject(c, U);
+    IOField<vector> U(fieldIO("U"), read(fieldIO("U")));
+    checkSize(U, U.size());
 
-    IOField<scalar> volume
-    (
-        c.fieldIOobject("volume", IOobject::MUST_READ),
-        valid
-    );
-    c.checkFieldIOobject(c, volume);
+    IOField<scalar> volume(fieldIO("volume"), read(fieldIO("volume")));
+    checkSize(volume, volume.size());
 
-    IOField<scalar> rho(c.fieldIOobject("rho", IOobject::MUST_READ), valid);
-    c.checkFieldIOobject(c, rho);
+    IOField<scalar> rho(fieldIO("rho"), read(fieldIO("rho")));
+    checkSize(rho, rho.size());
 
-    IOField<scalar> age(c.fieldIOobject("age", IOobject::MUST_READ), valid);
-    c.checkFieldIOobject(c, age);
+    IOField<scalar> age(fieldIO("age"), read(fieldIO("age")));
+    checkSize(age, age.size());
 
-    IOField<label> originId
-    (
-        c.fieldIOobject("originId", IOobject::MUST_READ),
-        valid
-    );
-    c.checkFieldIOobject(c, originId);
+    IOField<label> originId(fieldIO("originId"), read(fieldIO("originId")));
+    checkSize(originId, originId.size());
 
     // State fields of the absorption step: optional, so that a cloud written
     // by another tool with only the five documented fields can be read
-    IOField<scalar> liquidTime
-    (
-        c.fieldIOobject("liquidTime", IOobject::READ_IF_PRESENT),
-        valid
-    );
-    const bool hasLiquidTime = liquidTime.size() == c.size();
+    IOobject liquidTimeIO(fieldIO("liquidTime"));
+    const bool hasLiquidTime = liquidTimeIO.typeHeaderOk<regIOobject>(false);
+    IOField<scalar> liquidTime(liquidTimeIO, hasLiquidTime);
+    if (hasLiquidTime)
+    {
+        checkSize(liquidTime, liquidTime.size());
+    }
 
-    IOField<label> airborne
-    (
-        c.fieldIOobject("airborne", IOobject::READ_IF_PRESENT),
-        valid
-    );
-    const bool hasAirborne = airborne.size() == c.size();
+    IOobject airborneIO(fieldIO("airborne"));
+    const bool hasAirborne = airborneIO.typeHeaderOk<regIOobject>(false);
+    IOField<label> airborne(airborneIO, hasAirborne);
+    if (hasAirborne)
+    {
+        checkSize(airborne, airborne.size());
+    }
 
     label i = 0;
     for (sphParcel& p : c)
     {
+        if (hasOrig)
+        {
+            p.origProc() = origProcId[i];
+            p.origId() = origId[i];
+        }
         p.U_ = U[i];
         p.UEnd_ = U[i];
         p.volume_ = volume[i];
@@ -148,6 +186,14 @@ void Foam::sphParcel::readFields(Cloud<sphParcel>& c)
         p.originId_ = originId[i];
         p.liquidTime_ = (hasLiquidTime ? liquidTime[i] : 0);
         p.airborne_ = (hasAirborne ? airborne[i] : 0);
+        if (p.airborne_ != 0 && p.airborne_ != 1)
+        {
+            FatalErrorInFunction
+                << airborne.objectPath() << ": particle " << i << " of the "
+                << c.size() << " of cloud " << c.name() << ": its airborne"
+                << " flag " << p.airborne_ << " is neither 0 nor 1"
+                << exit(FatalError);
+        }
         ++i;
     }
 }
