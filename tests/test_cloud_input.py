@@ -241,6 +241,13 @@ def edit_particle(case, name, index, edit):
     path.write_text("\n".join(lines) + "\n")
 
 
+def particle_values(case, name):
+    """The values of a scalar field of the cloud (ASCII list)."""
+    text = cloud_file(case, name).read_text()
+    body = text[text.index("\n(\n") + 3:text.rindex("\n)")]
+    return np.array([float(x) for x in body.split()])
+
+
 def drop_particle(case, name):
     """Remove the last particle of one field file (its count too)."""
     path = cloud_file(case, name)
@@ -347,3 +354,132 @@ def test_restart_data_intact(flying):
     FoamCase(flying).control_dict["endTime"] = WRITTEN + 0.002
     out = run(["hybridInterFoam"], flying, timeout=120).output
     assert re.search(r"^Cloud sphCloud: \d+ particles", out, flags=re.M)
+
+
+# The cloud or the ledger silently started afresh (issue 14, item 3): each
+# a fatal error naming the file, unless -freshCloud or -freshLedger says so.
+
+def props_file(case):
+    return case / "constant" / "sphCloudProperties"
+
+
+def ledger_file(case):
+    return case / str(WRITTEN) / "uniform" / "volumeLedger"
+
+
+def empty_properties(case):
+    props_file(case).write_text("")
+
+
+def garbage_properties(case):
+    props_file(case).write_text("solution { restitution 0.5 \n")
+
+
+def no_properties(case):
+    props_file(case).unlink()
+
+
+def inactive_cloud(case):
+    props(case)["active"] = False
+
+
+def no_lagrangian(case):
+    shutil.rmtree(case / str(WRITTEN) / "lagrangian")
+
+
+def no_ledger(case):
+    ledger_file(case).unlink()
+
+
+def cut_ledger(before):
+    def breakage(case):
+        text = ledger_file(case).read_text()
+        ledger_file(case).write_text(text[:text.index(before)])
+    return breakage
+
+
+def empty_ledger(case):
+    ledger_file(case).write_text("")
+
+
+AFRESH_CASES = {
+    # breakage: (what is broken, words the error must name, the switch
+    # that lets the run start afresh, or None)
+    "empty sphCloudProperties": (
+        empty_properties, ["constant/sphCloudProperties",
+                           "is not a dictionary"], None),
+    "garbage sphCloudProperties": (
+        garbage_properties, ["constant/sphCloudProperties",
+                             "is not a dictionary"], None),
+    "no sphCloudProperties": (
+        no_properties, ["uniform/volumeLedger", "'particles'",
+                        "-freshCloud"], "-freshCloud"),
+    "cloud inactive": (
+        inactive_cloud, ["uniform/volumeLedger", "'particles'",
+                         "-freshCloud"], "-freshCloud"),
+    "no lagrangian": (
+        no_lagrangian, ["uniform/volumeLedger", f"{WRITTEN}/lagrangian",
+                        "-freshCloud"], "-freshCloud"),
+    "no ledger": (
+        no_ledger, ["uniform/volumeLedger", "is missing", "-freshLedger"],
+        "-freshLedger"),
+    "ledger cut in its header": (
+        cut_ledger("object"), ["uniform/volumeLedger",
+                               "is not a volume ledger"], "-freshLedger"),
+    "ledger cut before its particles": (
+        cut_ledger("\ncells"), ["uniform/volumeLedger", "'particles'",
+                                 "cut short", "-freshLedger"],
+        "-freshLedger"),
+    "empty ledger": (
+        empty_ledger, ["uniform/volumeLedger", "is not a volume ledger",
+                       "-freshLedger"], "-freshLedger"),
+}
+
+
+@pytest.mark.parametrize("name", sorted(AFRESH_CASES))
+def test_no_silent_fresh_start(flying, name):
+    breakage, words, _ = AFRESH_CASES[name]
+    breakage(flying)
+    before = digest(flying)
+    result = run(["hybridInterFoam"], flying, check=False, timeout=120,
+                 log="log.broken")
+    assert result.returncode == 1, (result.returncode, result.tail())
+    assert "FOAM FATAL" in result.output
+    for word in words:
+        assert word in result.output, (word, result.tail())
+    assert "Time = " not in result.output
+    assert digest(flying) == before
+    assert time_names(flying) == ["0", str(WRITTEN)]
+
+
+@pytest.mark.parametrize(
+    "name", sorted(k for k, v in AFRESH_CASES.items() if v[2]))
+def test_fresh_start_when_asked(flying, name):
+    """The same breakage with the switch: the run goes on, says that it
+    starts afresh, and its new ledger starts from the liquid there."""
+    breakage, _, switch = AFRESH_CASES[name]
+    breakage(flying)
+    FoamCase(flying).control_dict["endTime"] = WRITTEN + 0.002
+    out = run(["hybridInterFoam", switch], flying, timeout=120).output
+    assert "Volume ledger: starting afresh at time 0.01" in out
+    if switch == "-freshCloud" and name != "no sphCloudProperties" \
+            and name != "cloud inactive":
+        assert "starting empty (-freshCloud)" in out
+    dat = next((flying / "postProcessing" / "volumeLedger" / str(WRITTEN))
+               .glob("volumeLedger*.dat")).read_text()
+    initial = float(re.search(r"#\s*initial\s*:?\s*(\S+)", dat).group(1))
+    alpha = np.asarray(FoamFieldFile(
+        flying / str(WRITTEN) / "alpha.water").internal_field, dtype=float)
+    cells = float(alpha.sum()) * 0.005**3      # 5 mm cubes
+    particles = 0.0
+    if switch == "-freshLedger":
+        particles = float(particle_values(flying, "volume").sum())
+    print(f"{name}: initial {initial}, cells {cells}, particles {particles}")
+    assert initial == pytest.approx(cells + particles, rel=1e-7)
+
+
+def test_restart_continues_ledger(flying):
+    """Unbroken: the restart continues the ledger of the first run."""
+    FoamCase(flying).control_dict["endTime"] = WRITTEN + 0.002
+    out = run(["hybridInterFoam"], flying, timeout=120).output
+    assert "Volume ledger: continuing from time 0.01" in out

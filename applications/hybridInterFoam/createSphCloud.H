@@ -1,7 +1,11 @@
 // The SPH cloud and its exchange with the grid (see sphCoupling.H), made
 // only when constant/sphCloudProperties exists and says active (default):
-// otherwise nothing is made and the run is interFoam's.
+// otherwise nothing is made and the run is interFoam's.  With -freshCloud
+// the particles of the start time are not read: the cloud starts empty
+// (and the volume ledger afresh, createVolumeLedger.H).
 autoPtr<sphCoupling> sphPtr;
+
+const bool freshCloud = args.found("freshCloud");
 
 if (sphCloud::propertiesExist(mesh))
 {
@@ -9,13 +13,20 @@ if (sphCloud::propertiesExist(mesh))
     (
         new sphCoupling
         (
-            alpha1, U, rho, rho1.value(), rho2.value(), g.value()
+            alpha1, U, rho, rho1.value(), rho2.value(), g.value(),
+            !freshCloud
         )
     );
 
     if (!sphPtr->active())
     {
         sphPtr.clear();
+    }
+    else if (freshCloud)
+    {
+        Info<< "Cloud " << sphPtr->cloud().name() << ": starting empty"
+            << " (-freshCloud): the particles of time "
+            << runTime.timeName() << " are not read" << nl << endl;
     }
 }
 else

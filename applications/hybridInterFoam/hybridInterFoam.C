@@ -24,6 +24,10 @@ Description
     inflow and outflow through the boundary, drift since the start), written
     to postProcessing/volumeLedger/<startTime>/volumeLedger.dat.
 
+    A restart continues the cloud and the ledger of the start time; a
+    ledger missing, cut short or disagreeing with the particles read there
+    is an error unless -freshCloud or -freshLedger says to start afresh.
+
     A time directory is marked (\c .writing) while it is written, and a run
     does not start from one that still holds the mark (timeWriteGuard.H):
     a run killed while writing restarts from the latest complete time.
@@ -31,6 +35,8 @@ Description
 Usage
     \verbatim
     blockMesh && hybridInterFoam
+    hybridInterFoam -freshCloud     # restart with no particles, new ledger
+    hybridInterFoam -freshLedger    # restart with a new ledger
     decomposePar && mpirun -np 2 hybridInterFoam -parallel
     \endverbatim
 
@@ -64,6 +70,19 @@ int main(int argc, char *argv[])
         "Solver for two incompressible, isothermal immiscible fluids"
         " using VOF phase-fraction based interface capturing, with SPH"
         " particles for the liquid the grid cannot resolve."
+    );
+
+    argList::addBoolOption
+    (
+        "freshCloud",
+        "Do not read the particles of the start time: the cloud starts"
+        " empty, and the volume ledger afresh"
+    );
+    argList::addBoolOption
+    (
+        "freshLedger",
+        "Start the volume ledger afresh from the liquid at the start time,"
+        " whatever <time>/uniform/volumeLedger holds"
     );
 
     #include "postProcess.H"

@@ -7,6 +7,7 @@
 #include "fvMesh.H"
 #include "Time.H"
 #include "entryCheck.H"
+#include "cloud.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -58,30 +59,102 @@ void Foam::volumeLedger::writeState()
 }
 
 
+Foam::IOobject Foam::volumeLedger::stateIO
+(
+    const volScalarField& alpha,
+    const bool fresh
+)
+{
+    IOobject io
+    (
+        "volumeLedger",
+        alpha.time().timeName(),
+        "uniform",
+        alpha.mesh(),
+        IOobject::NO_READ,
+        IOobject::NO_WRITE
+    );
+
+    if (!fresh && isFile(io.objectPath()))
+    {
+        // A header cut short is reported here, by the constructor, as a
+        // ledger that cannot be continued, not as a parse error
+        const bool throwing = FatalIOError.throwExceptions();
+        try
+        {
+            if (io.typeHeaderOk<IOdictionary>(true))
+            {
+                io.readOpt() = IOobject::MUST_READ;
+            }
+        }
+        catch (const Foam::IOerror&)
+        {}
+        FatalIOError.throwExceptions(throwing);
+    }
+
+    return io;
+}
+
+
+void Foam::volumeLedger::continueState(const scalar particleVolume)
+{
+    // Every total writeState writes (particleOutflow: not in older files)
+    for (const word key : {"initial", "inflow", "outflow", "particles"})
+    {
+        if (!state_.found(key, keyType::LITERAL))
+        {
+            FatalIOErrorInFunction(state_)
+                << "Entry '" << key << "' missing: the ledger written at "
+                << mesh_.time().timeName() << " is cut short" << nl
+                << "    Run with -freshLedger to start it afresh from the"
+                << " liquid there" << exit(FatalIOError);
+        }
+    }
+
+    initial_ = state_.get<scalar>("initial");
+    inflow_ = state_.get<scalar>("inflow");
+    outflow_ = state_.get<scalar>("outflow");
+    particleOutflow_ = state_.getOrDefault<scalar>("particleOutflow", 0);
+
+    // The particles of the restart are those the ledger counted then: a
+    // missing or partial lagrangian/ (or a cloud switched off) would
+    // otherwise show as a jump of the drift
+    const scalar counted = state_.get<scalar>("particles");
+    if (mag(counted - particleVolume) > 1e-6*max(initial_, VSMALL))
+    {
+        FatalIOErrorInFunction(state_)
+            << "Entry 'particles': the ledger counted " << counted
+            << " m^3 in particles at time " << mesh_.time().timeName()
+            << ", the particles read there hold " << particleVolume
+            << " m^3" << nl
+            << "    The particles of "
+            << mesh_.time().timePath()/cloud::prefix
+            << " are missing or incomplete, or not read (no "
+            << "constant/sphCloudProperties, or active false)" << nl
+            << "    Run with -freshCloud to start the cloud and the ledger"
+            << " afresh" << exit(FatalIOError);
+    }
+
+    Info<< "Volume ledger: continuing from time "
+        << mesh_.time().timeName() << " (initial volume "
+        << initial_ << ")" << endl;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::volumeLedger::volumeLedger
 (
     const volScalarField& alpha,
     const scalar particleVolume,
-    const dictionary& dict
+    const dictionary& dict,
+    const bool fresh
 )
 :
     functionObjects::writeFile(alpha.mesh(), "volumeLedger"),
     mesh_(alpha.mesh()),
     alpha_(alpha),
-    state_
-    (
-        IOobject
-        (
-            "volumeLedger",
-            alpha.time().timeName(),
-            "uniform",
-            alpha.mesh(),
-            IOobject::READ_IF_PRESENT,
-            IOobject::NO_WRITE
-        )
-    ),
+    state_(stateIO(alpha, fresh)),
     log_(dict.getOrDefault<bool>("log", true)),
     initial_(0),
     inflow_(0),
@@ -104,17 +177,30 @@ Foam::volumeLedger::volumeLedger
     }
     writeToFile_ = Pstream::master();
 
-    if (state_.found("initial"))
+    // A start time a solver wrote (its uniform/time gave the time index)
+    const bool restart = mesh_.time().startTimeIndex() > 0;
+    const fileName file(state_.objectPath());
+
+    if (fresh)
+    {
+        initial_ = cells_ + particles_;
+        Info<< "Volume ledger: starting afresh at time "
+            << alpha.time().timeName() << " (initial volume " << initial_
+            << "), not from " << file << endl;
+    }
+    else if (state_.readOpt() == IOobject::MUST_READ)
     {
         // Restart: continue the ledger of the run that wrote this time
-        initial_ = state_.get<scalar>("initial");
-        inflow_ = state_.get<scalar>("inflow");
-        outflow_ = state_.get<scalar>("outflow");
-        particleOutflow_ =
-            state_.getOrDefault<scalar>("particleOutflow", 0);
-        Info<< "Volume ledger: continuing from time "
-            << alpha.time().timeName() << " (initial volume "
-            << initial_ << ")" << endl;
+        continueState(particleVolume);
+    }
+    else if (isFile(file) || restart)
+    {
+        FatalErrorInFunction
+            << file << (isFile(file) ? " is not a volume ledger (empty, or"
+            " no valid FoamFile header)" : " is missing") << nl
+            << "    A restart continues the ledger of the run that wrote "
+            << alpha.time().timeName() << "; run with -freshLedger to start"
+            << " it afresh from the liquid there" << exit(FatalError);
     }
     else
     {

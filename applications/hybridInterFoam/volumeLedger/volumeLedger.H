@@ -24,7 +24,12 @@ Description
     \c postProcessing/volumeLedger/<startTime>/volumeLedger.dat, one line per
     time step, and summarised in the log.  Its running totals are kept in
     \c <time>/uniform/volumeLedger so that a restarted run continues the same
-    ledger.
+    ledger.  On a restart (a start time written by a solver) that file must
+    be there, complete, and its particle volume must be that of the
+    particles read at the start (to 1e-6 of the initial volume): otherwise
+    a fatal error names the file, unless the ledger is told to start afresh
+    (hybridInterFoam -freshLedger or -freshCloud), from the liquid in cells
+    and particles at the start time.
 
 Usage
     Optional sub-dictionary of \c system/controlDict:
@@ -116,6 +121,18 @@ class volumeLedger
         //- Write the running totals to <time>/uniform/volumeLedger
         void writeState();
 
+        //- The restart state of the current time: read if there with a
+        //  valid header and not fresh
+        static IOobject stateIO
+        (
+            const volScalarField& alpha,
+            const bool fresh
+        );
+
+        //- Continue the totals of the restart state (all entries required;
+        //  its particle volume must be the one read at the start)
+        void continueState(const scalar particleVolume);
+
         //- No copy construct
         volumeLedger(const volumeLedger&) = delete;
 
@@ -129,12 +146,14 @@ public:
 
         //- Construct for the liquid fraction, the particle volume at the
         //- start, and the settings (the volumeLedger sub-dictionary of
-        //- controlDict, possibly empty)
+        //- controlDict, possibly empty); fresh: start afresh whatever the
+        //- start time holds
         volumeLedger
         (
             const volScalarField& alpha,
             const scalar particleVolume,
-            const dictionary& dict
+            const dictionary& dict,
+            const bool fresh = false
         );
 
 

@@ -267,7 +267,24 @@ bool Foam::sphCloud::propertiesExist(const fvMesh& mesh)
 {
     IOobject io(propertiesIO(mesh));
     io.readOpt() = IOobject::READ_IF_PRESENT;
-    return io.typeHeaderOk<IOdictionary>(true);
+    if (io.typeHeaderOk<IOdictionary>(true))
+    {
+        return true;
+    }
+
+    // There, but not a dictionary (empty, cut short, no FoamFile header):
+    // not "no cloud", which would drop the particles of a restart
+    const fileName file(io.globalFilePath(IOdictionary::typeName));
+    if (!file.empty())
+    {
+        FatalErrorInFunction
+            << file << " is not a dictionary (empty, or no valid FoamFile"
+            << " header)" << nl
+            << "    Correct it, or remove it to run without particles"
+            << exit(FatalError);
+    }
+
+    return false;
 }
 
 

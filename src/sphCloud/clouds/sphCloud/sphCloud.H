@@ -34,7 +34,8 @@ Description
     With \c active false nothing is evolved: the entry points return at once
     and only the (possibly empty) particle list read at start is kept.
     A missing constant/sphCloudProperties means "no cloud"; test it with
-    sphCloud::propertiesExist before constructing.
+    sphCloud::propertiesExist before constructing (a file that is there but
+    is not a dictionary is an error, not "no cloud").
 
     Dictionary errors are FatalIOError naming the file and the entry; the
     top level accepts only the keywords listed below, so a misspelt optional
@@ -210,7 +211,8 @@ public:
 
     // Static Member Functions
 
-        //- Whether constant/sphCloudProperties exists for this mesh
+        //- Whether constant/sphCloudProperties exists for this mesh;
+        //  FatalError if the file is there but not a dictionary
         static bool propertiesExist(const fvMesh& mesh);
 
 

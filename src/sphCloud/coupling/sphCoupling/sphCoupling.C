@@ -18,7 +18,8 @@ Foam::sphCoupling::sphCoupling
     const volScalarField& rho,
     const scalar rhoLiquid,
     const scalar rhoGas,
-    const vector& g
+    const vector& g,
+    const bool readParticles
 )
 :
     mesh_(alpha.mesh()),
@@ -27,7 +28,7 @@ Foam::sphCoupling::sphCoupling
     rho_(rho),
     rhoLiquid_(rhoLiquid),
     rhoGas_(rhoGas),
-    cloud_(alpha.mesh()),
+    cloud_(alpha.mesh(), sphCloud::defaultName, readParticles),
     seeding_(),
     absorption_(),
     dynamics_(),

@@ -216,6 +216,7 @@ public:
         //- Construct for the liquid fraction, velocity, mixture density,
         //- the liquid and gas densities and gravity, reading
         //- constant/sphCloudProperties and the particles of the start time
+        //- (unless readParticles is false: the cloud starts empty)
         sphCoupling
         (
             volScalarField& alpha,
@@ -223,7 +224,8 @@ public:
             const volScalarField& rho,
             const scalar rhoLiquid,
             const scalar rhoGas,
-            const vector& g
+            const vector& g,
+            const bool readParticles = true
         );
 
 
