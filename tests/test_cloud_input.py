@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from foamlib import FoamCase, FoamFieldFile, FoamFile
 
-from conftest import run
+from conftest import read_ledger, run
 from test_bad_input import digest
 
 CASE = Path(__file__).resolve().parent / "cases" / "dropSplash2D"
@@ -483,3 +483,38 @@ def test_restart_continues_ledger(flying):
     FoamCase(flying).control_dict["endTime"] = WRITTEN + 0.002
     out = run(["hybridInterFoam"], flying, timeout=120).output
     assert "Volume ledger: continuing from time 0.01" in out
+
+
+def test_rerun_overwrites_outflow(flying):
+    """Issue 13: a run over existing time directories writes the outflow
+    totals it computed, not those an earlier run left there (they were
+    read first and the new entries refused: 'Attempt to add entry volume
+    which already exists')."""
+    outflow = flying / str(WRITTEN) / "uniform" / "lagrangian" / \
+        "sphCloud" / "outflow"
+    stale = FoamFile(outflow)
+    stale["volume"] = 1.5e-6
+    stale["particles"] = 42
+    control = FoamCase(flying).control_dict
+    control["startFrom"] = "startTime"
+    control["endTime"] = WRITTEN
+    out = run(["hybridInterFoam"], flying, timeout=120).output
+    assert "already exists" not in out
+    computed = read_ledger(flying)["particleOutflow"][-1]
+    written = FoamFile(outflow)
+    print(f"written outflow {written['volume']} ({written['particles']}"
+          f" particles), the ledger's {computed}")
+    assert written["volume"] == computed == 0
+    assert written["particles"] == 0
+
+    # The restart from there continues this run's outflow
+    control["startFrom"] = "latestTime"
+    control["endTime"] = WRITTEN + 0.002
+    control["writeInterval"] = 0.002
+    run(["hybridInterFoam"], flying, timeout=120, log="log.restart")
+    end = FoamCase(flying)[-1]
+    assert end.time == pytest.approx(WRITTEN + 0.002)
+    written = FoamFile(flying / end.name / "uniform" / "lagrangian" /
+                       "sphCloud" / "outflow")
+    assert written["volume"] == read_ledger(flying, str(WRITTEN))[
+        "particleOutflow"][-1] == 0

@@ -413,10 +413,13 @@ void Foam::sphCloud::writeFields() const
 
     // Totals over all processors: every processor writes the same values,
     // at full precision whatever controlDict's writePrecision (a restart
-    // continues the sums from them)
-    IOdictionary dict(outflowIO());
-    dict.add("volume", outflowVolume_);
-    dict.add("particles", nOutflow_);
+    // continues the sums from them).  Not read first: a file left there by
+    // an earlier run over the same times must not survive in it.
+    IOobject io(outflowIO());
+    io.readOpt() = IOobject::NO_READ;
+    IOdictionary dict(io);
+    dict.set("volume", outflowVolume_);
+    dict.set("particles", nOutflow_);
     const unsigned int oldPrecision = IOstream::defaultPrecision(17);
     dict.regIOobject::writeObject
     (
