@@ -50,6 +50,13 @@ def remove_entry(*keys):
     return breakage
 
 
+def both(*breakages):
+    def breakage(case):
+        for b in breakages:
+            b(case)
+    return breakage
+
+
 CASES = {
     "gamma above 1": (
         set_entry("subModels", "underResolvedCellCoeffs", "gamma",
@@ -92,6 +99,37 @@ CASES = {
     "missing sphDynamics": (
         remove_entry("subModels", "sphDynamics"), ["sphDynamics"]
     ),
+    # Meaningless settings (issue 14, item 6)
+    "smoothing length larger than the domain": (
+        set_entry("subModels", "sphDynamics", "h", value=0.5),
+        ["'h'", "larger than the domain", "0.2 m"],
+    ),
+    "hOverSpacing making h larger than the domain": (
+        both(remove_entry("subModels", "sphDynamics", "h"),
+             set_entry("subModels", "sphDynamics", "hOverSpacing",
+                       value=1000)),
+        ["'hOverSpacing'", "larger than the domain"],
+    ),
+    "Uref for Mach 20": (
+        set_entry("subModels", "sphDynamics", "Uref", value=0.01),
+        ["'Uref'", "Mach 19.8", "faster than sound"],
+    ),
+    "SPH rho0 not the liquid's": (
+        set_entry("subModels", "sphDynamics", "rho0", value=1200),
+        ["'rho0'", "sphDynamics", "1200", "liquid's density 1000"],
+    ),
+    "cloud rho0 not the liquid's": (
+        set_entry("constantProperties", "rho0", value=1200),
+        ["'rho0'", "constantProperties", "liquid's density 1000"],
+    ),
+    "particle volume larger than any cell": (
+        both(remove_entry("subModels", "underResolvedCellCoeffs",
+                          "particleSpacing"),
+             set_entry("subModels", "underResolvedCellCoeffs",
+                       "particleVolume", value=1e-6)),
+        ["'particleVolume'", "largest cell's volume 1.25e-07",
+         "No particle would ever be seeded"],
+    ),
 }
 
 
@@ -99,7 +137,7 @@ CASES = {
 def test_bad_cloud_input(splash, name):
     breakage, words = CASES[name]
     breakage(splash)
-    result = run(["hybridInterFoam"], splash, check=False)
+    result = run(["hybridInterFoam"], splash, check=False, timeout=120)
     assert result.returncode != 0
     assert "FOAM FATAL" in result.output
     assert "sphCloudProperties" in result.output
@@ -117,6 +155,32 @@ def test_warns_when_seeding_is_impossible(splash):
     FoamCase(splash).control_dict["endTime"] = 0.001
     out = run(["hybridInterFoam"], splash).output
     assert "gamma" in out and "maxCo" in out and "Warning" in out
+
+
+def test_warns_when_Uref_is_below_the_fall(splash):
+    """Uref 1 m/s (c = 10 m/s) where liquid falling over the domain reaches
+    1.98 m/s: Mach 0.2, above maxMach 0.1; a warning naming the entry."""
+    set_entry("subModels", "sphDynamics", "Uref", value=1)(splash)
+    FoamCase(splash).control_dict["endTime"] = 0.0005
+    out = run(["hybridInterFoam"], splash, timeout=120).output
+    warning = out[out.index("Entry 'Uref' = 1:"):]
+    assert "Mach 0.198" in warning and "maxMach 0.1" in warning.split(
+        "\n")[0], warning[:400]
+
+
+def test_says_when_particles_outrun_Uref(splash):
+    """Uref 2.5 m/s under the drop's 3 m/s: the log says so the first time
+    a particle is faster, and the end of the run counts the steps."""
+    set_entry("subModels", "sphDynamics", "Uref", value=2.5)(splash)
+    FoamCase(splash).control_dict["endTime"] = 0.003
+    out = run(["hybridInterFoam"], splash, timeout=120).output
+    assert out.count("the SPH speed of sound was chosen for; give a"
+                     " larger Uref") == 1
+    m = re.search(r"in (\d+) steps a particle moved faster than the 2.5 m/s"
+                  r" \(Uref\).*the fastest (\S+) m/s", out)
+    assert m, out[-2000:]
+    print(f"{m.group(1)} steps, fastest {m.group(2)} m/s")
+    assert int(m.group(1)) > 0 and float(m.group(2)) > 2.5
 
 
 def test_inactive_cloud_is_interFoam(splash, tmp_path):

@@ -40,7 +40,10 @@ Foam::sphCoupling::sphCoupling
     nSeeded_(0),
     nAbsorbed_(0),
     nSubSteps_(0),
-    stepOutflow_(0)
+    stepOutflow_(0),
+    designSpeed_(0),
+    nFastSteps_(0),
+    maxSpeed_(0)
 {
     if (!cloud_.active())
     {
@@ -77,16 +80,14 @@ Foam::sphCoupling::sphCoupling
     seeding_->setBodies(cloud_.bodyInteraction());
     absorption_ = absorptionModel::New(subModels, mesh_);
 
+    const dictionary& given = subModels.subDict("sphDynamics");
+    const dictionary used(sphDynamicsDict(given, g));
     dynamics_.reset
     (
-        new sphMorrisDynamics
-        (
-            sphDynamicsDict(subModels.subDict("sphDynamics"), g),
-            mesh_.nSolutionD(),
-            g
-        )
+        new sphMorrisDynamics(used, mesh_.nSolutionD(), g)
     );
 
+    checkSettings(given, used, g);
     checkParticleSpeeds();
 
     if (Pstream::parRun())
@@ -100,13 +101,15 @@ Foam::sphCoupling::sphCoupling
         );
     }
 
+    // One density: the particles are the grid's liquid
     if (mag(cloud_.rho0() - rhoLiquid_) > 1e-6*rhoLiquid_)
     {
-        WarningInFunction
-            << "constantProperties rho0 " << cloud_.rho0()
-            << " of " << cloud_.dict().objectPath()
-            << " differs from the liquid density " << rhoLiquid_
-            << "; particles carry liquid volume at " << rhoLiquid_ << endl;
+        FatalIOErrorInFunction(cloud_.constantProperties())
+            << "Entry 'rho0' = " << cloud_.rho0() << " of "
+            << cloud_.dict().objectPath() << " (constantProperties)"
+            << " differs from the liquid's density " << rhoLiquid_
+            << " (transportProperties): the particles are the grid's"
+            << " liquid, with its density" << exit(FatalIOError);
     }
 
     Info<< "Cloud " << cloud_.name() << ": " << cloud_.nParticles()
@@ -158,6 +161,158 @@ void Foam::sphCoupling::checkParticleSpeeds() const
 }
 
 
+Foam::scalar Foam::sphCoupling::expectedSpeed
+(
+    const vector& g,
+    scalar& boundarySpeed,
+    scalar& fallSpeed
+) const
+{
+    boundarySpeed = 0;
+    for (const fvPatchVectorField& Up : U_.boundaryField())
+    {
+        if (!Up.coupled() && Up.size())
+        {
+            boundarySpeed = max(boundarySpeed, max(mag(Up)));
+        }
+    }
+    reduce(boundarySpeed, maxOp<scalar>());
+
+    fallSpeed = 0;
+    if (mag(g) > 0)
+    {
+        const vector gHat(g/mag(g));
+        const boundBox& bb = mesh_.bounds();
+        fallSpeed = Foam::sqrt(2*mag(g)*mag(bb.span() & gHat));
+    }
+
+    return max(boundarySpeed, fallSpeed);
+}
+
+
+void Foam::sphCoupling::checkSettings
+(
+    const dictionary& given,
+    const dictionary& used,
+    const vector& g
+)
+{
+    // The smoothing length against the domain's smallest extent in the
+    // directions SPH moves in
+    const vector span(mesh_.bounds().span());
+    scalar extent = GREAT;
+    for (direction cmpt = 0; cmpt < vector::nComponents; ++cmpt)
+    {
+        if (solutionD_[cmpt] >= 0)
+        {
+            extent = min(extent, span[cmpt]);
+        }
+    }
+    const scalar h = dynamics_->h();
+    if (h > extent)
+    {
+        const word entry
+        (
+            given.found("h", keyType::LITERAL) ? "h" : "hOverSpacing"
+        );
+        FatalIOErrorInFunction(given)
+            << "Entry '" << entry << "': the smoothing length h = " << h
+            << " m is larger than the domain, whose smallest extent is "
+            << extent << " m" << nl
+            << "    Every particle would be a neighbour of every other: the"
+            << " SPH forces would resolve nothing" << exit(FatalIOError);
+    }
+
+    // The speed of sound against the speeds the liquid can be expected to
+    // reach: above c the weakly compressible model cannot follow, above
+    // maxMach c its density errors (of order Mach^2) exceed those chosen
+    const scalar c = dynamics_->properties().c();
+    const scalar maxMach = used.getOrDefault<scalar>("maxMach", 0.1);
+    designSpeed_ = maxMach*c;
+
+    scalar U0 = 0;
+    scalar fall = 0;
+    const scalar expected = expectedSpeed(g, U0, fall);
+    const word entry(given.found("c", keyType::LITERAL) ? "c" : "Uref");
+
+    if (given.found(entry, keyType::LITERAL) && expected > designSpeed_)
+    {
+        const scalar Ma = expected/c;
+        const string what
+        (
+            "Entry '" + entry + "' = " + Foam::name(given.get<scalar>(entry))
+          + ": liquid can move at " + Foam::name(expected) + " m/s (a fall"
+            " over the domain " + Foam::name(fall) + ", the boundary's"
+            " largest speed " + Foam::name(U0) + "), Mach "
+          + Foam::name(Ma) + " for the speed of sound c = " + Foam::name(c)
+          + " m/s"
+        );
+
+        if (Ma > 1)
+        {
+            FatalIOErrorInFunction(given)
+                << what.c_str() << nl
+                << "    The weakly compressible SPH cannot follow liquid"
+                << " faster than sound: give Uref (c = Uref/maxMach) at"
+                << " least the speed of the liquid" << exit(FatalIOError);
+        }
+
+        WarningInFunction
+            << what.c_str() << ", above maxMach " << maxMach << nl
+            << "    The particles' density errors grow as Mach^2 (up to "
+            << sqr(Ma) << " instead of " << sqr(maxMach) << ")" << endl;
+    }
+
+    // A particle volume that no cell can hand over: nothing would seed
+    const dictionary& coeffs = seeding_->coeffs();
+    if (coeffs.found("particleVolume", keyType::LITERAL))
+    {
+        const scalar vp = coeffs.get<scalar>("particleVolume");
+        const scalar fraction =
+            coeffs.getOrDefault<scalar>("seedFraction", 1);
+        const scalar Vmax = gMax(mesh_.V().field());
+        if (vp > fraction*Vmax)
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "Entry 'particleVolume' = " << vp << " m^3 is more than"
+                << " any cell can hand over (seedFraction " << fraction
+                << " of the largest cell's volume " << Vmax << " m^3)"
+                << nl << "    No particle would ever be seeded"
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+void Foam::sphCoupling::checkSpeeds()
+{
+    scalar u2 = 0;
+    for (const sphParcel& p : cloud_)
+    {
+        u2 = max(u2, magSqr(p.U()));
+    }
+    const scalar u = Foam::sqrt(returnReduce(u2, maxOp<scalar>()));
+
+    if (u > designSpeed_)
+    {
+        if (!nFastSteps_)
+        {
+            WarningInFunction
+                << "At time " << mesh_.time().timeName() << " a particle"
+                << " moves at " << u << " m/s, Mach "
+                << u/dynamics_->properties().c() << ": faster than the "
+                << designSpeed_ << " m/s (Uref) the SPH speed of sound was"
+                << " chosen for; give a larger Uref (or c) in "
+                << cloud_.dict().objectPath() << nl
+                << "    Further such steps are counted, and reported at"
+                << " the end" << endl;
+        }
+        ++nFastSteps_;
+    }
+    maxSpeed_ = max(maxSpeed_, u);
+}
+
+
 Foam::dictionary Foam::sphCoupling::sphDynamicsDict
 (
     const dictionary& given,
@@ -170,10 +325,22 @@ Foam::dictionary Foam::sphCoupling::sphDynamicsDict
 
     dictionary dict(given);
 
-    // One density: the liquid's, unless given
+    // One density: the liquid's (given, it must be that)
     if (!dict.found("rho0", keyType::LITERAL))
     {
         dict.add("rho0", rhoLiquid_);
+    }
+    else if
+    (
+        mag(given.get<scalar>("rho0") - rhoLiquid_) > 1e-6*rhoLiquid_
+    )
+    {
+        FatalIOErrorInFunction(given)
+            << "Entry 'rho0' = " << given.get<scalar>("rho0")
+            << " of sphDynamics differs from the liquid's density "
+            << rhoLiquid_ << " (transportProperties, constantProperties"
+            << " rho0): the SPH reference density is the particles' own;"
+            << " leave it out" << exit(FatalIOError);
     }
 
     // The smoothing length relative to the particles' spacing
@@ -218,22 +385,8 @@ Foam::dictionary Foam::sphCoupling::sphDynamicsDict
     )
     {
         scalar U0 = 0;
-        for (const fvPatchVectorField& Up : U_.boundaryField())
-        {
-            if (!Up.coupled() && Up.size())
-            {
-                U0 = max(U0, max(mag(Up)));
-            }
-        }
-        reduce(U0, maxOp<scalar>());
         scalar fall = 0;
-        if (mag(g) > 0)
-        {
-            const vector gHat(g/mag(g));
-            const boundBox& bb = mesh_.bounds();
-            fall = Foam::sqrt(2*mag(g)*mag(bb.span() & gHat));
-        }
-        const scalar Uref = max(U0, fall);
+        const scalar Uref = expectedSpeed(g, U0, fall);
         if (!(Uref > 0))
         {
             FatalIOErrorInFunction(given)
@@ -461,6 +614,8 @@ void Foam::sphCoupling::evolve()
 
     advanceParticles(deltaT);
 
+    checkSpeeds();
+
     absorbParticles(deltaT);
 
     seedParticles();
@@ -513,6 +668,15 @@ void Foam::sphCoupling::report() const
 
     Info<< "    tracking and processor transfer: " << move << " s" << nl
         << endl;
+
+    if (nFastSteps_)
+    {
+        Info<< "Cloud " << cloud_.name() << ": in " << nFastSteps_
+            << " steps a particle moved faster than the " << designSpeed_
+            << " m/s (Uref) the SPH speed of sound was chosen for; the"
+            << " fastest " << maxSpeed_ << " m/s, Mach "
+            << maxSpeed_/dynamics_->properties().c() << nl << endl;
+    }
 }
 
 

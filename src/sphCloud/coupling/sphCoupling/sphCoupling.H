@@ -40,6 +40,14 @@ Description
     (Cloud::move).  The wall-clock time of the halo exchanges and of
     tracking and transfer is printed at the end of the run (report).
 
+    At start-up the settings are checked for meaning on this mesh (a
+    FatalIOError naming the entry): h no larger than the domain, a speed of
+    sound faster than the liquid can move (a warning if Mach exceeds
+    maxMach), every rho0 the liquid's, a particleVolume some cell can hand
+    over; and the particles read are no faster than sound.  A step whose
+    fastest particle exceeds Uref (maxMach c) is noted in the log, the
+    first with a warning, all counted at the end (report).
+
 Usage
     constant/sphCloudProperties (see sphCloud, seedingModel):
     \verbatim
@@ -146,6 +154,15 @@ class sphCoupling
             label nSubSteps_;
             scalar stepOutflow_;
 
+        //- The speed the SPH speed of sound was chosen for, maxMach c
+        //  (Uref when given or derived) [m/s]
+        scalar designSpeed_;
+
+        //- Steps whose fastest particle exceeded designSpeed_, and the
+        //  fastest speed seen [m/s]
+        label nFastSteps_;
+        scalar maxSpeed_;
+
 
     // Private Member Functions
 
@@ -167,6 +184,33 @@ class sphCoupling
         //- FatalError naming the file and the particle if a particle read
         //  at the start moves faster than the SPH speed of sound
         void checkParticleSpeeds() const;
+
+        //- The largest speed liquid can reach without an inlet's help: a
+        //  fall over the domain's height, sqrt(2 |g| L), or the largest
+        //  speed on the boundary (an inlet's) [m/s]
+        //  (also each of the two)
+        scalar expectedSpeed
+        (
+            const vector& g,
+            scalar& boundarySpeed,
+            scalar& fallSpeed
+        ) const;
+
+        //- FatalIOError if the SPH settings cannot mean anything on this
+        //  mesh (h larger than the domain, liquid expected to move faster
+        //  than the speed of sound, a particle volume no cell can give),
+        //  a warning if the expected speed exceeds the one c was chosen
+        //  for
+        void checkSettings
+        (
+            const dictionary& given,
+            const dictionary& used,
+            const vector& g
+        );
+
+        //- Note, in the log, a step whose fastest particle exceeds the
+        //  speed the speed of sound was chosen for
+        void checkSpeeds();
 
         //- Advance the particles by SPH over deltaT and track them
         void advanceParticles(const scalar deltaT);
