@@ -174,8 +174,8 @@ def test_says_when_particles_outrun_Uref(splash):
     set_entry("subModels", "sphDynamics", "Uref", value=2.5)(splash)
     FoamCase(splash).control_dict["endTime"] = 0.003
     out = run(["hybridInterFoam"], splash, timeout=120).output
-    assert out.count("the SPH speed of sound was chosen for; give a"
-                     " larger Uref") == 1
+    assert out.count("the SPH speed of sound was chosen for (the"
+                     " density errors") == 1
     m = re.search(r"in (\d+) steps a particle moved faster than the 2.5 m/s"
                   r" \(Uref\).*the fastest (\S+) m/s", out)
     assert m, out[-2000:]
@@ -244,18 +244,19 @@ def test_initial_alpha_tolerance_is_checked(splash):
 
 def test_unsettled_alpha_repair_is_reported(splash):
     """Let alpha -0.9 through the start-up check: the repair cannot settle
-    it, and every step says so, naming the worst cell, instead of silently
-    shortening the time step."""
+    it (measured: -2.7 left after the first step's passes), and the steps
+    that leave more than the start refuses say so, naming the worst cell,
+    instead of silently shortening the time step."""
     set_pool_alpha(splash, -0.9)
     control = FoamCase(splash).control_dict
     control["initialAlphaTolerance"] = 0.95
     control["endTime"] = 0.001
     result = run(["hybridInterFoam"], splash, timeout=120)
-    steps = result.output.count("\nTime = ")
-    warned = result.output.count("passes of the alpha repair")
-    print(f"{steps} steps, {warned} warnings")
-    assert steps > 0 and warned == steps
-    assert "cells outside [0, 1] by more than 1e-06" in result.output
+    steps = result.output.split("\nTime = ")[1:]
+    warned = [s for s in steps if "passes of the alpha repair" in s]
+    print(f"{len(steps)} steps, {len(warned)} warnings")
+    assert steps and steps[0] in warned
+    assert "cells outside [0, 1] by more than 0.95" in result.output
     assert "shorten the time step" in result.output
 
 

@@ -3,11 +3,13 @@
 // MULES leaves departures of 1e-6 to 1e-3 at most) is a fatal error naming
 // the field and the worst cell.  Run before anything repairs or moves
 // alpha: the conservative repair would spread a gross error through the
-// whole field, step after step.
+// whole field, step after step.  A step whose repair leaves such a
+// departure says so (sphBoundAlpha.H).
+const scalar alphaTolerance =
+    runTime.controlDict().getOrDefault<scalar>("initialAlphaTolerance", 1e-2);
 {
     const dictionary& controls = runTime.controlDict();
-    const scalar tolerance =
-        controls.getOrDefault<scalar>("initialAlphaTolerance", 1e-2);
+    const scalar tolerance = alphaTolerance;
 
     if (!(tolerance >= 0 && tolerance < 1))
     {

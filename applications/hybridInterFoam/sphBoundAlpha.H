@@ -1,7 +1,9 @@
 // With a particle cloud, repair MULES's small over- and undershoots of
 // alpha conservatively (alphaBounding, see sphCoupling::boundAlpha), and
-// update what depends on alpha as VoF/alphaEqnSubCycle.H does.
-if (sphPtr.valid() && sphPtr->boundAlpha(alpha1))
+// update what depends on alpha as VoF/alphaEqnSubCycle.H does; a repair
+// that leaves departures the start would refuse (checkInitialAlpha.H)
+// says so.
+if (sphPtr.valid() && sphPtr->boundAlpha(alpha1, alphaTolerance))
 {
     alpha2 = 1.0 - alpha1;
     rho == alpha1*rho1 + alpha2*rho2;

@@ -297,15 +297,15 @@ void Foam::sphCoupling::checkSpeeds()
     {
         if (!nFastSteps_)
         {
-            WarningInFunction
-                << "At time " << mesh_.time().timeName() << " a particle"
-                << " moves at " << u << " m/s, Mach "
-                << u/dynamics_->properties().c() << ": faster than the "
-                << designSpeed_ << " m/s (Uref) the SPH speed of sound was"
-                << " chosen for; give a larger Uref (or c) in "
-                << cloud_.dict().objectPath() << nl
-                << "    Further such steps are counted, and reported at"
-                << " the end" << endl;
+            Info<< "Cloud " << cloud_.name() << ": at time "
+                << mesh_.time().timeName() << " a particle moves at " << u
+                << " m/s, Mach " << u/dynamics_->properties().c()
+                << ", faster than the " << designSpeed_ << " m/s (Uref)"
+                << " the SPH speed of sound was chosen for (the density"
+                << " errors grow as Mach^2; a larger Uref or c in "
+                << cloud_.dict().objectPath() << " keeps them down)."
+                << " Further such steps are counted and reported at the"
+                << " end" << endl;
         }
         ++nFastSteps_;
     }
@@ -557,7 +557,11 @@ void Foam::sphCoupling::seedParticles()
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-bool Foam::sphCoupling::boundAlpha(volScalarField& alpha) const
+bool Foam::sphCoupling::boundAlpha
+(
+    volScalarField& alpha,
+    const scalar warnTolerance
+) const
 {
     if (!bounding_.valid())
     {
@@ -574,14 +578,10 @@ bool Foam::sphCoupling::boundAlpha(volScalarField& alpha) const
             << "  Max(" << alpha.name() << ") = "
             << gMax(alpha.primitiveField()) << endl;
 
-        // What the passes did not settle beyond the bound the repair is
-        // for (1e-6, or its tolerance if larger): not MULES's overshoot
-        // but a field the repair only spreads, the time step falling
-        const alphaBoundsCheck left
-        (
-            alpha,
-            max(bounding_->tolerance(), scalar(1e-6))
-        );
+        // What the passes left beyond what the start would refuse: not
+        // MULES's overshoot but a field the repair only spreads, the time
+        // step falling
+        const alphaBoundsCheck left(alpha, warnTolerance);
         if (left.nCells())
         {
             WarningInFunction

@@ -44,9 +44,9 @@ Description
     FatalIOError naming the entry): h no larger than the domain, a speed of
     sound faster than the liquid can move (a warning if Mach exceeds
     maxMach), every rho0 the liquid's, a particleVolume some cell can hand
-    over; and the particles read are no faster than sound.  A step whose
-    fastest particle exceeds Uref (maxMach c) is noted in the log, the
-    first with a warning, all counted at the end (report).
+    over; and the particles read are no faster than sound.  The first step
+    whose fastest particle exceeds Uref (maxMach c) says so in the log, and
+    the end of the run counts such steps (report).
 
 Usage
     constant/sphCloudProperties (see sphCloud, seedingModel):
@@ -301,8 +301,14 @@ public:
 
         //- After the alpha equation: repair alpha's overshoots
         //  conservatively (alphaBounding) if solution { boundAlpha } is
-        //  on (the default).  Returns true if alpha changed.
-        bool boundAlpha(volScalarField& alpha) const;
+        //  on (the default).  Returns true if alpha changed.  A warning
+        //  names the worst cell if the repair leaves cells outside [0, 1]
+        //  by more than warnTolerance (the departure the start refuses).
+        bool boundAlpha
+        (
+            volScalarField& alpha,
+            const scalar warnTolerance
+        ) const;
 
         //- One grid time step of exchange: SPH, absorption, seeding.
         //  Changes alpha (and U); the caller updates what depends on them.
