@@ -188,6 +188,71 @@ def test_sphere_leaves_and_reenters_without_liquid_inside(tmp_path):
     assert np.abs(read_ledger(case)["drift"]).max() < 1e-10
 
 
+def column_depths(case, time_dir, size):
+    """The liquid depth of every column of cells (sum of alpha times the
+    cell height, y up) as an array over (z, x), on the tutorial's uniform
+    grid of the run (system/runSettings, written by Allrun)."""
+    settings = (Path(case) / "system" / "runSettings").read_text()
+    nx, ny, nz = (int(n) for n in re.search(
+        r"cells\s*\((\d+)\s+(\d+)\s+(\d+)\)", settings).groups())
+    alpha = np.asarray(FoamFieldFile(time_dir / "alpha.water").internal_field,
+                       dtype=float)
+    # blockMesh numbers the cells of one block x first, then y, then z
+    return alpha.reshape(nz, ny, nx).sum(axis=1) * size[1] / ny
+
+
+def corner_excess(depths):
+    """For each of the four corner columns, its depth less the mean depth
+    of the columns two and three cells from it (a ring around the corner
+    that a wave raises as it raises the corner)."""
+    nz, nx = depths.shape
+    k, i = np.indices(depths.shape)
+    excess = []
+    for kc, ic in [(0, 0), (0, nx - 1), (nz - 1, 0), (nz - 1, nx - 1)]:
+        ring = np.maximum(abs(k - kc), abs(i - ic))
+        around = depths[(ring >= 2) & (ring <= 3)]
+        excess.append(depths[kc, ic] - around.mean())
+    return np.array(excess)
+
+
+def test_no_liquid_columns_in_the_corners(scene):
+    """The liquid the sphere displaces under water comes up around it, not
+    in the tank's corners: at no write time does a corner column of the
+    sphere scene stand more than 3 mm (1% of a cell) above the columns
+    around it.  The displacement's walk used to carry the liquid outwards
+    through the water to the cells farthest from the body, the corners,
+    and raise them there (at 1.0 s of this run up to 24 mm; 0.07 to
+    0.19 m at 0.7 s on the tutorial's own grid).  The cube scene's tank is
+    small enough for the impact's waves to reach its corners in the run."""
+    name, case = scene
+    if name != "sphereSplash":
+        pytest.skip("the cube's waves reach the corners of its tank")
+    excess = {t.name: corner_excess(column_depths(case, t, SCENES[name][0]))
+              for t in write_times(case)}
+    print("corner column less the columns around it [m]:",
+          {k: np.round(v, 4).tolist() for k, v in excess.items()})
+    assert max(v.max() for v in excess.values()) < 3e-3
+
+
+@pytest.mark.slow
+def test_no_liquid_columns_in_the_corners_full_grid(tmp_path):
+    """The sphere scene on its own grid (32 x 32 x 48) to 0.7 s, where the
+    corner columns showed (0.07 to 0.19 m above the level around them):
+    every corner column stays within 3 mm of the columns around it."""
+    case = copy_tutorial("sphereSplash", tmp_path)
+    allrun = case / "Allrun"
+    text = allrun.read_text()
+    assert "\nendTime=1.5\n" in text
+    allrun.write_text(text.replace("\nendTime=1.5\n", "\nendTime=0.7\n"))
+    run(["./Allrun"], case, log="log.Allrun", timeout=900)
+    t = write_times(case)[-1]
+    assert float(t.name) == pytest.approx(0.7)
+    excess = corner_excess(column_depths(case, t, SCENES["sphereSplash"][0]))
+    print("corner column less the columns around it at 0.7 s [m]:",
+          np.round(excess, 4))
+    assert excess.max() < 3e-3
+
+
 def test_body_splashes(scene):
     """The body falls into the water and slows down there, and the splash
     makes particles that fall back (seeded and absorbed)."""

@@ -15,6 +15,23 @@ License
 #include "processorPolyPatch.H"
 #include "processorCyclicPolyPatch.H"
 
+// * * * * * * * * * * * * * * Local Definitions * * * * * * * * * * * * * * //
+
+namespace
+{
+    //- The steps of the walk
+    enum class walkStep
+    {
+        outwards,   //!< to a cell farther from the body's surface
+        up,         //!< against gravity, to a cell outside the body
+        level       //!< sideways, outside the body and farther from it
+    };
+
+    //- A step is level when its rise is within this fraction of its
+    //  length (cell centres of a level layer differ by round-off)
+    constexpr Foam::scalar levelTol = 1e-6;
+}
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::liquidDisplacement::liquidDisplacement
@@ -103,9 +120,11 @@ Foam::liquidDisplacement::result Foam::liquidDisplacement::displace
         return res;
     }
 
-    // Walk it outwards: E moves to neighbours farther from the body, and
-    // from a cell that has none (a wall in the way) on as R, upwards to
-    // neighbours outside the body, towards the free surface
+    // Walk it out of the body: E moves to neighbours farther from the
+    // body's surface while in the body; outside it (or from a cell in the
+    // body with no neighbour farther out) what does not fit goes on as R,
+    // upwards to neighbours outside the body, towards the free surface,
+    // and level, away from the body, where the way up is the body
     const vectorField& C = mesh_.C().primitiveField();
     scalarField nbrChi;
     syncTools::swapBoundaryCellList(mesh_, chi, nbrChi);
@@ -182,8 +201,40 @@ Foam::liquidDisplacement::result Foam::liquidDisplacement::displace
         return true;
     };
 
-    // Collect the neighbours of a cell that a test accepts
-    auto collect = [&](const label celli, const bool up)
+    // Whether the step from cell i to a cell at Cj of signed distance dj
+    // and solid fraction chij is accepted: outwards (d increases), up
+    // (against g, outside the body) or level (neither up nor down within
+    // levelTol of the step's length, outside the body, d increases)
+    const scalar magG = mag(g);
+    auto accepts = [&]
+    (
+        const walkStep step,
+        const label celli,
+        const point& Cj,
+        const scalar dj,
+        const scalar chij
+    )
+    {
+        if (step == walkStep::outwards)
+        {
+            return dj > d[celli];
+        }
+        if (chij > 0)
+        {
+            return false;
+        }
+        const vector delta(Cj - C[celli]);
+        const scalar rise = -(g & delta);
+        const scalar tol = levelTol*magG*mag(delta);
+        if (step == walkStep::up)
+        {
+            return rise > tol;
+        }
+        return mag(rise) <= tol && dj > d[celli];
+    };
+
+    // Collect the neighbours of a cell that a step accepts
+    auto collect = [&](const label celli, const walkStep step)
     {
         toCells.clear();
         toFaces.clear();
@@ -194,12 +245,7 @@ Foam::liquidDisplacement::result Foam::liquidDisplacement::displace
             {
                 const label j =
                     (own[facei] == celli ? nei[facei] : own[facei]);
-                if
-                (
-                    up
-                  ? (chi[j] <= 0 && (g & (C[j] - C[celli])) < 0)
-                  : d[j] > d[celli]
-                )
+                if (accepts(step, celli, C[j], d[j], chi[j]))
                 {
                     toCells.append(j);
                     toFaces.append(-1);
@@ -209,17 +255,23 @@ Foam::liquidDisplacement::result Foam::liquidDisplacement::displace
         }
         for (const label bf : cellProcFaces_[celli])
         {
-            if
-            (
-                up
-              ? (nbrChi[bf] <= 0 && (g & (nbrC[bf] - C[celli])) < 0)
-              : nbrD[bf] > d[celli]
-            )
+            if (accepts(step, celli, nbrC[bf], nbrD[bf], nbrChi[bf]))
             {
                 toCells.append(-1);
                 toFaces.append(bf);
                 toArea.append(procArea_[bf]);
             }
+        }
+    };
+
+    // Collect the neighbours liquid rises to: up if any, else level and
+    // away from the body (out from under it)
+    auto collectRise = [&](const label celli)
+    {
+        collect(celli, walkStep::up);
+        if (toCells.empty())
+        {
+            collect(celli, walkStep::level);
         }
     };
 
@@ -238,16 +290,26 @@ Foam::liquidDisplacement::result Foam::liquidDisplacement::displace
             E[celli] = 0;
             R[celli] = 0;
 
+            // Out of the body: what does not fit here rises from here
+            // (going on outwards would take it through the liquid to the
+            // cells farthest from the body, the tank's corners)
+            if (e > 0 && chi[celli] <= 0)
+            {
+                r += e;
+                e = 0;
+            }
+
             if (e > 0)
             {
-                collect(celli, false);
+                collect(celli, walkStep::outwards);
                 if (pass(e, inE, sentE))
                 {
                     moved += e;
                 }
                 else
                 {
-                    // A dead end outwards: rise from here
+                    // A dead end outwards (a wall in the body's way):
+                    // rise from here
                     inR[celli] += e;
                     queue(celli);
                     moved += e;
@@ -255,7 +317,7 @@ Foam::liquidDisplacement::result Foam::liquidDisplacement::displace
             }
             if (r > 0)
             {
-                collect(celli, true);
+                collectRise(celli);
                 if (pass(r, inR, sentR))
                 {
                     moved += r;

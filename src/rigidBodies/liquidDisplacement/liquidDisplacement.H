@@ -20,13 +20,18 @@ Description
     surface keeps water inside itself above the waterline.  After the alpha
     equation every cell of solid fraction chi > 0 gives up the liquid volume
     chi alpha V (alpha becomes (1 - chi) alpha), and that volume walks out
-    of the body face by face, always to face neighbours farther from the
-    body's surface (larger signed distance d), split by face area.  A cell
-    outside the body (chi = 0) keeps what fits, (1 - alpha) V, and passes
-    the rest on.  A cell with no neighbour farther out (a wall in the way:
-    a body near the tank's floor, or the walk from its underside reaching
-    the floor) passes the rest upwards, against gravity, to neighbours
-    outside the body, towards the free surface.  The passes are Jacobi
+    of the body face by face, to face neighbours farther from the body's
+    surface (larger signed distance d), split by face area.  A cell
+    outside the body (chi = 0) keeps what fits, (1 - alpha) V, and the rest
+    rises from there: to the neighbours above it outside the body, against
+    gravity, towards the free surface, or, where the way up is the body
+    (under it), to the level neighbours outside the body farther from it.
+    Liquid displaced under water thus comes up around the body, next to
+    it; walking on outwards through the liquid it would end in the cells
+    farthest from the body, the tank's corners, and rise there (columns of
+    0.07 to 0.19 m above the level in the corners of tutorials/sphereSplash
+    at 0.7 s).  A cell in the body with no neighbour farther out (a wall in
+    the body's way) passes its liquid on rising too.  The passes are Jacobi
     sweeps (what a cell receives in a pass moves in the next one) over the
     cells in ascending order, so the result does not depend on the order
     of the loops.  Across processor
@@ -41,10 +46,12 @@ Description
     Measured on tutorials/sphereSplash, the sphere bobbing out of the
     water and falling back (rigidBodyPenalisation, chi swept over the
     step): the liquid in the body's core (cells of chi > 0.5, weighted by
-    chi) stays below 0.18% of its volume at the write times of the -test
-    resolution run to 3.2 s (4.7% with displaceLiquid no), below 0.06% in
-    the full run (32 x 32 x 48 cells, 5 s), with nothing that found no
-    room and at most 81 passes a step.
+    chi) stays below 0.04% of its volume at the write times of the -test
+    resolution run to 3.2 s (4.7% with displaceLiquid no); on the
+    tutorial's grid (32 x 32 x 48 cells) to 0.8 s nothing found no room,
+    with at most 19 passes a step (77 when the walk went on outwards
+    through the liquid), and the corner columns stay within 0.1 mm of the
+    columns around them (tests/test_scenes.py).
 
 Usage
     Made by rigidBodyPenalisation (displaceLiquid yes, the default):
