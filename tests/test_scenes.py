@@ -191,10 +191,15 @@ def test_sphere_leaves_and_reenters_without_liquid_inside(tmp_path):
 def column_depths(case, time_dir, size):
     """The liquid depth of every column of cells (sum of alpha times the
     cell height, y up) as an array over (z, x), on the tutorial's uniform
-    grid of the run (system/runSettings, written by Allrun)."""
-    settings = (Path(case) / "system" / "runSettings").read_text()
-    nx, ny, nz = (int(n) for n in re.search(
-        r"cells\s*\((\d+)\s+(\d+)\s+(\d+)\)", settings).groups())
+    grid of the run (system/runSettings, written by Allrun -test, or the
+    tutorial's blockMeshDict)."""
+    cells = r"cells\s*\((\d+)\s+(\d+)\s+(\d+)\)"
+    match = re.search(cells, (Path(case) / "system" / "runSettings")
+                      .read_text())
+    if match is None:           # the tutorial's own grid
+        match = re.search(cells, (Path(case) / "system" / "blockMeshDict")
+                          .read_text())
+    nx, ny, nz = (int(n) for n in match.groups())
     alpha = np.asarray(FoamFieldFile(time_dir / "alpha.water").internal_field,
                        dtype=float)
     # blockMesh numbers the cells of one block x first, then y, then z
@@ -240,10 +245,7 @@ def test_no_liquid_columns_in_the_corners_full_grid(tmp_path):
     corner columns showed (0.07 to 0.19 m above the level around them):
     every corner column stays within 3 mm of the columns around it."""
     case = copy_tutorial("sphereSplash", tmp_path)
-    allrun = case / "Allrun"
-    text = allrun.read_text()
-    assert "\nendTime=1.5\n" in text
-    allrun.write_text(text.replace("\nendTime=1.5\n", "\nendTime=0.7\n"))
+    FoamCase(case).control_dict["endTime"] = 0.7
     run(["./Allrun"], case, log="log.Allrun", timeout=900)
     t = write_times(case)[-1]
     assert float(t.name) == pytest.approx(0.7)
@@ -279,16 +281,40 @@ def test_particles_outside_the_body_and_in_the_tank(scene):
     times = {float(t.name): t for t in write_times(case)}
     n_total = 0
     for time, points in particles_by_time(case).items():
+        if len(points) == 0:        # also the start time, not in times
+            continue
         t = times[min(times, key=lambda s: abs(s - time))]
         assert float(t.name) == pytest.approx(time)
-        if len(points) == 0:
-            continue
         n_total += len(points)
         centre, q = body_state(t)
         assert signed_distance(case, points, centre, q).min() > -1e-5, t.name
         assert np.all(points >= -1e-5)
         assert np.all(points <= size + 1e-5)
     assert n_total > 0
+
+
+def test_particle_series_has_every_write_time(scene):
+    """The particles' VTK series lists every time of the fields' series,
+    each with its own file: empty (no points, the cloud's point arrays)
+    before the first particles, so that ParaView shows no particles
+    there instead of the first file's (foamToVTK converts a cloud only at
+    the times it has particles: the series started at the first)."""
+    name, case = scene
+    vtk = Path(case) / "VTK"
+    fields = json.loads((vtk / f"{name}.vtm.series").read_text())["files"]
+    cloud = vtk / "lagrangian" / "sphCloud"
+    files = json.loads((cloud / "sphCloud.vtp.series").read_text())["files"]
+    assert [f["time"] for f in files] == [f["time"] for f in fields]
+    assert len({f["name"] for f in files}) == len(files)
+    counts = [len(vtp_points(cloud / f["name"])) for f in files]
+    print("particles per write time:",
+          dict(zip((f["time"] for f in files), counts)))
+    assert files[0]["time"] == 0 and counts[0] == 0
+    first = next(i for i, n in enumerate(counts) if n > 0)
+    assert first > 1 and not any(counts[:first])
+    names = {a.get("Name") for a in ET.parse(cloud / files[0]["name"])
+             .getroot().iterfind("PolyData/Piece/PointData/DataArray")}
+    assert {"U", "volume", "rho", "age"} <= names
 
 
 def test_closed_surfaces(scene):
