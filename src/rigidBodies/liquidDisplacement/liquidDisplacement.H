@@ -12,8 +12,8 @@ Class
     Foam::liquidDisplacement
 
 Description
-    Moves the liquid an immersed body covers out to the nearest cells
-    outside it that have room, conservatively.
+    Moves the liquid an immersed body covers out of it and up around it to
+    the first cells with room, conservatively.
 
     The penalised velocity carries the cells the body covers with the body,
     so that alpha there moves with the body: a body rising through the

@@ -123,8 +123,9 @@ Description
     rising through the surface would keep the water in its top.  After the
     alpha equation (fvOptions.correct(alpha1) in hybridInterFoam; interFoam
     does not call it) liquidDisplacement moves the liquid volume chi alpha V
-    of every cell the body covers out to the nearest cells outside with
-    room, conservatively, and the solver updates alpha2 and rho.  chi there
+    of every cell the body covers out of it and up around it to the first
+    cells with room, conservatively, and the solver updates alpha2 and
+    rho.  chi there
     is the larger of the step's and that of the body moved on by v deltaT,
     so that the cells the body sweeps over in the step are cleared too (a
     2D body falling into the pool at ~0.37 cells per step: up to 0.99% of
@@ -337,7 +338,7 @@ public:
         virtual void correct(volVectorField& U);
 
         //- After the alpha equation: the liquid the body covers goes out
-        //  to the nearest cells with room (liquidDisplacement)
+        //  and up around it to cells with room (liquidDisplacement)
         virtual void correct(volScalarField& alpha);
 
         //- Read the coefficients
