@@ -191,6 +191,73 @@ def test_sphere_leaves_and_reenters_without_liquid_inside(tmp_path):
     assert np.abs(read_ledger(case)["drift"]).max() < 1e-10
 
 
+def column_depths(case, time_dir, size):
+    """The liquid depth of every column of cells (sum of alpha times the
+    cell height, y up) as an array over (z, x), on the tutorial's uniform
+    grid of the run (system/runSettings, written by Allrun -test, or the
+    tutorial's blockMeshDict)."""
+    cells = r"cells\s*\((\d+)\s+(\d+)\s+(\d+)\)"
+    match = re.search(cells, (Path(case) / "system" / "runSettings")
+                      .read_text())
+    if match is None:           # the tutorial's own grid
+        match = re.search(cells, (Path(case) / "system" / "blockMeshDict")
+                          .read_text())
+    nx, ny, nz = (int(n) for n in match.groups())
+    alpha = np.asarray(FoamFieldFile(time_dir / "alpha.water").internal_field,
+                       dtype=float)
+    # blockMesh numbers the cells of one block x first, then y, then z
+    return alpha.reshape(nz, ny, nx).sum(axis=1) * size[1] / ny
+
+
+def corner_excess(depths):
+    """For each of the four corner columns, its depth less the mean depth
+    of the columns two and three cells from it (a ring around the corner
+    that a wave raises as it raises the corner)."""
+    nz, nx = depths.shape
+    k, i = np.indices(depths.shape)
+    excess = []
+    for kc, ic in [(0, 0), (0, nx - 1), (nz - 1, 0), (nz - 1, nx - 1)]:
+        ring = np.maximum(abs(k - kc), abs(i - ic))
+        around = depths[(ring >= 2) & (ring <= 3)]
+        excess.append(depths[kc, ic] - around.mean())
+    return np.array(excess)
+
+
+def test_no_liquid_columns_in_the_corners(scene):
+    """The liquid the sphere displaces under water comes up around it, not
+    in the tank's corners: at no write time does a corner column of the
+    sphere scene stand more than 3 mm (1% of a cell) above the columns
+    around it.  The displacement's walk used to carry the liquid outwards
+    through the water to the cells farthest from the body, the corners,
+    and raise them there (at 1.0 s of this run up to 24 mm; 0.07 to
+    0.19 m at 0.7 s on the tutorial's own grid).  The cube scene's tank is
+    small enough for the impact's waves to reach its corners in the run."""
+    name, case = scene
+    if name != "sphereSplash":
+        pytest.skip("the cube's waves reach the corners of its tank")
+    excess = {t.name: corner_excess(column_depths(case, t, SCENES[name][0]))
+              for t in write_times(case)}
+    print("corner column less the columns around it [m]:",
+          {k: np.round(v, 4).tolist() for k, v in excess.items()})
+    assert max(v.max() for v in excess.values()) < 3e-3
+
+
+@pytest.mark.slow
+def test_no_liquid_columns_in_the_corners_full_grid(tmp_path):
+    """The sphere scene on its own grid (32 x 32 x 48) to 0.7 s, where the
+    corner columns showed (0.07 to 0.19 m above the level around them):
+    every corner column stays within 3 mm of the columns around it."""
+    case = copy_tutorial("sphereSplash", tmp_path)
+    FoamCase(case).control_dict["endTime"] = 0.7
+    run(["./Allrun"], case, log="log.Allrun", timeout=900)
+    t = write_times(case)[-1]
+    assert float(t.name) == pytest.approx(0.7)
+    excess = corner_excess(column_depths(case, t, SCENES["sphereSplash"][0]))
+    print("corner column less the columns around it at 0.7 s [m]:",
+          np.round(excess, 4))
+    assert excess.max() < 3e-3
+
+
 def test_body_splashes(scene):
     """The body falls into the water and slows down there, and the splash
     makes particles that fall back (seeded and absorbed)."""
@@ -217,16 +284,40 @@ def test_particles_outside_the_body_and_in_the_tank(scene):
     times = {float(t.name): t for t in write_times(case)}
     n_total = 0
     for time, points in particles_by_time(case).items():
+        if len(points) == 0:        # also the start time, not in times
+            continue
         t = times[min(times, key=lambda s: abs(s - time))]
         assert float(t.name) == pytest.approx(time)
-        if len(points) == 0:
-            continue
         n_total += len(points)
         centre, q = body_state(t)
         assert signed_distance(case, points, centre, q).min() > -1e-5, t.name
         assert np.all(points >= -1e-5)
         assert np.all(points <= size + 1e-5)
     assert n_total > 0
+
+
+def test_particle_series_has_every_write_time(scene):
+    """The particles' VTK series lists every time of the fields' series,
+    each with its own file: empty (no points, the cloud's point arrays)
+    before the first particles, so that ParaView shows no particles
+    there instead of the first file's (foamToVTK converts a cloud only at
+    the times it has particles: the series started at the first)."""
+    name, case = scene
+    vtk = Path(case) / "VTK"
+    fields = json.loads((vtk / f"{name}.vtm.series").read_text())["files"]
+    cloud = vtk / "lagrangian" / "sphCloud"
+    files = json.loads((cloud / "sphCloud.vtp.series").read_text())["files"]
+    assert [f["time"] for f in files] == [f["time"] for f in fields]
+    assert len({f["name"] for f in files}) == len(files)
+    counts = [len(vtp_points(cloud / f["name"])) for f in files]
+    print("particles per write time:",
+          dict(zip((f["time"] for f in files), counts)))
+    assert files[0]["time"] == 0 and counts[0] == 0
+    first = next(i for i, n in enumerate(counts) if n > 0)
+    assert first > 1 and not any(counts[:first])
+    names = {a.get("Name") for a in ET.parse(cloud / files[0]["name"])
+             .getroot().iterfind("PolyData/Piece/PointData/DataArray")}
+    assert {"U", "volume", "rho", "age"} <= names
 
 
 def test_closed_surfaces(scene):
