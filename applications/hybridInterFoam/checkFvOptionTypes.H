@@ -1,3 +1,15 @@
+/*---------------------------------------------------------------------------*\
+  hybridInterFoam: VOF grid + SPH particles, built on OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam.
+
+    hybridInterFoam is free software: you can redistribute it and/or modify
+    it under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.  See the file COPYING.
+\*---------------------------------------------------------------------------*/
+
 // Before createFields.H builds the fvOptions: each option's 'type' must be
 // one word.  fv::option::New would otherwise abort with a stack trace on a
 // sub-dictionary or a list there; this is a fatal error naming the file.

@@ -1,3 +1,15 @@
+/*---------------------------------------------------------------------------*\
+  hybridInterFoam: VOF grid + SPH particles, built on OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam.
+
+    hybridInterFoam is free software: you can redistribute it and/or modify
+    it under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.  See the file COPYING.
+\*---------------------------------------------------------------------------*/
+
 // The start time's alpha must be a volume fraction: a cell outside [0, 1]
 // by more than initialAlphaTolerance (system/controlDict, default 1e-2;
 // MULES leaves departures of 1e-6 to 1e-3 at most) is a fatal error naming

@@ -1,3 +1,15 @@
+/*---------------------------------------------------------------------------*\
+  hybridInterFoam: VOF grid + SPH particles, built on OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam.
+
+    hybridInterFoam is free software: you can redistribute it and/or modify
+    it under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.  See the file COPYING.
+\*---------------------------------------------------------------------------*/
+
 // The SPH cloud and its exchange with the grid (see sphCoupling.H), made
 // only when constant/sphCloudProperties exists and says active (default):
 // otherwise nothing is made and the run is interFoam's.  With -freshCloud

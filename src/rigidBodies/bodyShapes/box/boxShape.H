@@ -1,13 +1,14 @@
 /*---------------------------------------------------------------------------*\
-  =========                 |
-  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
-   \\    /   O peration     | built on OpenFOAM v1912
-    \\  /    A nd           |
-     \\/     M anipulation  |
+  hybridInterFoam: VOF grid + SPH particles, built on OpenFOAM v1912
 -------------------------------------------------------------------------------
 License
-    This file is part of hybridInterFoam, distributed under the GNU General
-    Public License version 3 or later, as OpenFOAM is.
+    This file is part of hybridInterFoam.
+
+    hybridInterFoam is free software: you can redistribute it and/or modify
+    it under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.  See the file COPYING.
+
 Class
     Foam::bodyShapes::box
 

@@ -1,7 +1,14 @@
 /*---------------------------------------------------------------------------*\
-  hybridInterFoam: a VOF solver that hands under-resolved liquid to SPH
-  particles. Part of the hybridInterFoam project, built on OpenFOAM v1912.
+  hybridInterFoam: VOF grid + SPH particles, built on OpenFOAM v1912
 -------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam.
+
+    hybridInterFoam is free software: you can redistribute it and/or modify
+    it under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.  See the file COPYING.
+
 Class
     Foam::alphaBoundsCheck
 

@@ -1,18 +1,13 @@
 /*---------------------------------------------------------------------------*\
-  =========                 |
-  \\      /  F ield         | hybridInterFoam: VOF grid + SPH particles
-   \\    /   O peration     |
-    \\  /    A nd           |
-     \\/     M anipulation  |
+  hybridInterFoam: VOF grid + SPH particles, built on OpenFOAM v1912
 -------------------------------------------------------------------------------
 License
-    This file is part of hybridInterFoam, built on OpenFOAM v1912.
+    This file is part of hybridInterFoam.
 
-    OpenFOAM is free software: you can redistribute it and/or modify it
-    under the terms of the GNU General Public License as published by
+    hybridInterFoam is free software: you can redistribute it and/or modify
+    it under the terms of the GNU General Public License as published by
     the Free Software Foundation, either version 3 of the License, or
-    (at your option) any later version.
-
+    (at your option) any later version.  See the file COPYING.
 \*---------------------------------------------------------------------------*/
 
 #include "sphParcel.H"
