@@ -151,7 +151,6 @@ def test_bad_cloud_input(splash, name):
 def test_warns_when_seeding_is_impossible(splash):
     set_entry("subModels", "underResolvedCellCoeffs", "gamma",
               value=0.6)(splash)
-    from foamlib import FoamCase
     FoamCase(splash).control_dict["endTime"] = 0.001
     out = run(["hybridInterFoam"], splash).output
     assert "gamma" in out and "maxCo" in out and "Warning" in out
@@ -184,8 +183,6 @@ def test_says_when_particles_outrun_Uref(splash):
 
 
 def test_inactive_cloud_is_interFoam(splash, tmp_path):
-    from foamlib import FoamCase
-    import numpy as np
     props(splash)["active"] = False
     FoamCase(splash).control_dict["endTime"] = 0.02
     FoamCase(splash).control_dict["writePrecision"] = 17
