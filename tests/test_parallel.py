@@ -222,7 +222,8 @@ def test_one_processor_is_the_serial_run(tmp_path):
 # On 4 processors some ranks have no particles while others absorb: every
 # rank must still make the collective calls of the step (a rank that
 # skipped alpha.correctBoundaryConditions() made Open MPI abort once).
-@pytest.mark.parametrize("n", [2, 4])
+@pytest.mark.parametrize(
+    "n", [2, pytest.param(4, marks=pytest.mark.slow)])
 def test_decomposed_splash(serial, decomposed, n):
     """The splash on n processors against the serial run, to the issue's
     tolerances: the same ledger to 1e-10 (of the liquid volume), the same

@@ -79,6 +79,7 @@ def test_options(name, tmp_path):
     assert after == before
 
 
+@pytest.mark.slow
 def test_pipeJet_test_run_keeps_its_files(tmp_path):
     """./Allrun -test runs the short run (writes to 0.8 s) without
     changing the tutorial's controlDict or any other file of its own
