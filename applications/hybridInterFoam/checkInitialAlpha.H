@@ -21,16 +21,15 @@ const scalar alphaTolerance =
     runTime.controlDict().getOrDefault<scalar>("initialAlphaTolerance", 1e-2);
 {
     const dictionary& controls = runTime.controlDict();
-    const scalar tolerance = alphaTolerance;
 
-    if (!(tolerance >= 0 && tolerance < 1))
+    if (!(alphaTolerance >= 0 && alphaTolerance < 1))
     {
         FatalIOErrorInFunction(controls)
             << "Entry 'initialAlphaTolerance' must lie in [0, 1), found "
-            << tolerance << exit(FatalIOError);
+            << alphaTolerance << exit(FatalIOError);
     }
 
-    const alphaBoundsCheck check(alpha1, tolerance);
+    const alphaBoundsCheck check(alpha1, alphaTolerance);
 
     if (check.nCells())
     {

@@ -270,25 +270,6 @@ void Foam::sphCoupling::checkSettings
             << "    The particles' density errors grow as Mach^2 (up to "
             << sqr(Ma) << " instead of " << sqr(maxMach) << ")" << endl;
     }
-
-    // A particle volume that no cell can hand over: nothing would seed
-    const dictionary& coeffs = seeding_->coeffs();
-    if (coeffs.found("particleVolume", keyType::LITERAL))
-    {
-        const scalar vp = coeffs.get<scalar>("particleVolume");
-        const scalar fraction =
-            coeffs.getOrDefault<scalar>("seedFraction", 1);
-        const scalar Vmax = gMax(mesh_.V().field());
-        if (vp > fraction*Vmax)
-        {
-            FatalIOErrorInFunction(coeffs)
-                << "Entry 'particleVolume' = " << vp << " m^3 is more than"
-                << " any cell can hand over (seedFraction " << fraction
-                << " of the largest cell's volume " << Vmax << " m^3)"
-                << nl << "    No particle would ever be seeded"
-                << exit(FatalIOError);
-        }
-    }
 }
 
 
@@ -580,18 +561,21 @@ bool Foam::sphCoupling::boundAlpha
 
     if (nRepairs)
     {
+        const scalar alphaMin = gMin(alpha.primitiveField());
+        const scalar alphaMax = gMax(alpha.primitiveField());
         Info<< "Bounded " << alpha.name() << ": " << nRepairs
-            << " cell repairs  Min(" << alpha.name() << ") = "
-            << gMin(alpha.primitiveField())
-            << "  Max(" << alpha.name() << ") = "
-            << gMax(alpha.primitiveField()) << endl;
+            << " cell repairs  Min(" << alpha.name() << ") = " << alphaMin
+            << "  Max(" << alpha.name() << ") = " << alphaMax << endl;
 
         // What the passes left beyond what the start would refuse: not
         // MULES's overshoot but a field the repair only spreads, the time
-        // step falling
-        const alphaBoundsCheck left(alpha, warnTolerance);
-        if (left.nCells())
+        // step falling.  The extremes tell whether there is any; only
+        // then are the cells counted and the worst found.
+        const bool beyond =
+            !(alphaMin >= -warnTolerance && alphaMax <= 1 + warnTolerance);
+        if (beyond)
         {
+            const alphaBoundsCheck left(alpha, warnTolerance);
             WarningInFunction
                 << "After " << bounding_->nPasses() << " passes of the"
                 << " alpha repair at time " << mesh_.time().timeName()

@@ -205,9 +205,8 @@ class sphCoupling
 
         //- FatalIOError if the SPH settings cannot mean anything on this
         //  mesh (h larger than the domain, liquid expected to move faster
-        //  than the speed of sound, a particle volume no cell can give),
-        //  a warning if the expected speed exceeds the one c was chosen
-        //  for
+        //  than the speed of sound), a warning if the expected speed
+        //  exceeds the one c was chosen for
         void checkSettings
         (
             const dictionary& given,

@@ -155,6 +155,21 @@ Foam::seedingModels::underResolvedCell::underResolvedCell
             << " must lie in (0, 1]" << exit(FatalIOError);
     }
 
+    // A particle volume that no cell can hand over: nothing would seed
+    if (particleVolume_ > 0)
+    {
+        const scalar Vmax = gMax(mesh.V().field());
+        if (particleVolume_ > seedFraction_*Vmax)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'particleVolume' = " << particleVolume_
+                << " m^3 is more than any cell can hand over (seedFraction "
+                << seedFraction_ << " of the largest cell's volume " << Vmax
+                << " m^3)" << nl << "    No particle would ever be seeded"
+                << exit(FatalIOError);
+        }
+    }
+
     maxParticlesPerCell_ =
         dict.getOrDefault<label>("maxParticlesPerCell", maxParticlesPerCell_);
     if (maxParticlesPerCell_ < 1)
