@@ -393,14 +393,12 @@ RESTART_CASES = {
 }
 
 
-@pytest.mark.parametrize("name", sorted(RESTART_CASES))
-def test_bad_restart_data(flying, name):
-    breakage, words = RESTART_CASES[name]
-    breakage(flying)
+def assert_refused(flying, words):
+    """The restart stops at start-up with an error (not a signal) holding
+    words, and leaves the case as it was."""
     before = digest(flying)
     result = run(["hybridInterFoam"], flying, check=False, timeout=120,
                  log="log.broken")
-    # An error, not a signal
     assert result.returncode == 1, (result.returncode, result.tail())
     assert "FOAM FATAL" in result.output
     for word in words:
@@ -408,6 +406,13 @@ def test_bad_restart_data(flying, name):
     assert "Time = " not in result.output
     assert digest(flying) == before
     assert time_names(flying) == ["0", str(WRITTEN)]
+
+
+@pytest.mark.parametrize("name", sorted(RESTART_CASES))
+def test_bad_restart_data(flying, name):
+    breakage, words = RESTART_CASES[name]
+    breakage(flying)
+    assert_refused(flying, words)
 
 
 def test_restart_data_intact(flying):
@@ -502,16 +507,7 @@ AFRESH_CASES = {
 def test_no_silent_fresh_start(flying, name):
     breakage, words, _ = AFRESH_CASES[name]
     breakage(flying)
-    before = digest(flying)
-    result = run(["hybridInterFoam"], flying, check=False, timeout=120,
-                 log="log.broken")
-    assert result.returncode == 1, (result.returncode, result.tail())
-    assert "FOAM FATAL" in result.output
-    for word in words:
-        assert word in result.output, (word, result.tail())
-    assert "Time = " not in result.output
-    assert digest(flying) == before
-    assert time_names(flying) == ["0", str(WRITTEN)]
+    assert_refused(flying, words)
 
 
 @pytest.mark.parametrize(
