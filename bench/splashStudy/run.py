@@ -47,8 +47,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 import benchlib  # noqa: E402
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 from hybridcases.ball import (  # noqa: E402,F401
-    AREA, CENTRE, DEPTH, H_OVER_SPACING, HEIGHT, LATTICE, LEVEL, POOL,
-    RADIUS, SPACING, SPEED, SPLASH_ABOVE, WIDTH, fractions, lattice,
+    AREA, BASE_CASE, CENTRE, DEPTH, H_OVER_SPACING, HEIGHT, LATTICE, LEVEL,
+    POOL, RADIUS, SPACING, SPEED, SPLASH_ABOVE, WIDTH, fractions, lattice,
     make_case, measures, post_process, read_particles, scale_cloud,
     set_field,
 )
