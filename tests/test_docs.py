@@ -533,6 +533,31 @@ def test_named_repository_paths_exist(page):
     assert not missing, f"{page} names missing paths: {missing}"
 
 
+APPS = ("hybridInterFoam", "hybridSurface", "foamToVTK", "decomposePar",
+        "reconstructPar")
+
+
+def test_named_options_exist():
+    """Every option README.md and doc/*.md give the project's applications
+    (and the OpenFOAM utilities they name) is one the application takes."""
+    pages = [PROJECT / "README.md"] + sorted((PROJECT / "doc").glob("*.md"))
+    named = set()
+    for page in pages:
+        named |= set(re.findall(
+            r"(?<![.\w/])(" + "|".join(APPS) + r") +(-[A-Za-z][\w-]*)",
+            page.read_text()))
+    assert named, "no application options found"
+    missing = []
+    for app in sorted({a for a, _ in named}):
+        help_text = subprocess.run(
+            [app, "-help-full"], text=True, stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT, timeout=60).stdout
+        offered = set(re.findall(r"^\s+(-[\w-]+)", help_text, flags=re.M))
+        missing += [f"{app} {opt}" for a, opt in named
+                    if a == app and opt not in offered]
+    assert not missing, f"options the applications do not take: {missing}"
+
+
 def readme_part(start, end):
     """The README from start to the first end after it."""
     text = (PROJECT / "README.md").read_text()
