@@ -24,6 +24,7 @@ import re
 import shutil
 import subprocess
 import sys
+import textwrap
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -620,6 +621,33 @@ def test_from_interFoam_worked_example(tmp_path):
     assert (case / "postProcessing" / "hybridSurface" / "0.05" /
             "hybridSurface.vtu").is_file()
     assert (case / "postProcessing" / "plotRun.png").stat().st_size > 1e4
+
+
+def test_from_interFoam_overrides_merge(tmp_path):
+    """The checklist's overrides after the include change those entries
+    and keep the rest of the default cloud."""
+    text = (PROJECT / "doc" / "from-interFoam.md").read_text()
+    blocks = [textwrap.dedent(b) for b in re.findall(
+        r"^( *)```\n(.*?)^\1```", text, flags=re.M | re.S)
+        for b in [b[1]]]
+    header, overrides = [
+        next(b for b in blocks if key in b)
+        for key in ("#include", "rho0 998")]
+    props = tmp_path / "sphCloudProperties"
+    props.write_text(header + overrides)
+    proc = subprocess.run(["foamDictionary", "-expand", props.name],
+                          cwd=tmp_path, text=True, stdout=subprocess.PIPE,
+                          stderr=subprocess.PIPE, timeout=60,
+                          env=dict(os.environ, PWD=str(tmp_path)))
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    (tmp_path / "expanded").write_text(proc.stdout)
+    result = FoamFile(tmp_path / "expanded")
+    assert result["constantProperties"]["rho0"] == 998
+    sph = result["subModels"]["sphDynamics"]
+    assert sph["nu"] == pytest.approx(1.2e-6)
+    assert sph["kernel"] == "cubicSpline" and sph["hOverSpacing"] == 1.2
+    assert result["subModels"]["seedingModel"] == "thinLiquid"
+    assert result["solution"]["restitution"] == 0.5
 
 
 # ---------------------------------------------------------------------------
