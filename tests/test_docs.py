@@ -696,3 +696,21 @@ def test_plot_run_example(tmp_path):
         assert ratio == pytest.approx(1, abs=0.05)
     drift = float(re.search(r"final drift (\S+)", proc.stdout).group(1))
     assert drift == pytest.approx(ledger["drift"][-1], rel=1e-3, abs=1e-15)
+
+
+def test_plot_run_joins_the_ledgers_of_a_restart(tmp_path):
+    """A run restarted from an earlier write time has a ledger per start:
+    the example joins them, the later start replacing what followed it."""
+    sys.path.insert(0, str(PROJECT / "python" / "examples"))
+    import plot_run
+
+    root = tmp_path / "postProcessing" / "volumeLedger"
+    header = "# time cells particles drift\n"
+    for start, times in (("0", (0.01, 0.02, 0.03)), ("0.02", (0.03, 0.04))):
+        (root / start).mkdir(parents=True)
+        (root / start / "volumeLedger.dat").write_text(header + "".join(
+            f"{t} {float(start) + t} 0 0\n" for t in times))
+    ledger = plot_run.read_ledger(tmp_path)
+    assert list(ledger["time"]) == [0.01, 0.02, 0.03, 0.04]
+    # 0.03 from the restart at 0.02, not from the first run
+    assert list(ledger["cells"]) == [0.01, 0.02, 0.05, 0.06]

@@ -11,7 +11,8 @@ What it reads, and with what:
   (<time>/lagrangian/<cloud>/volume) with foamlib, and their positions
   (<time>/lagrangian/<cloud>/positions, ASCII) with a regular expression;
 - the volume ledger, postProcessing/volumeLedger/<start>/volumeLedger.dat
-  (a '#' header names the columns), with numpy;
+  (a '#' header names the columns; one file per start of the run), with
+  numpy;
 - the liquid surfaces that the hybridSurface function object or utility
   wrote, postProcessing/<surface>/<time>/hybridSurface.vtu, with meshio.
 
@@ -26,7 +27,7 @@ particles in 3D (plotRun3d.png beside the picture); without pyvista it
 says so and goes on.
 
 Runs with the project's venv (foamlib, numpy, matplotlib, meshio; etc/setup
-installs them).
+installs them).  A decomposed run is read after reconstructPar.
 """
 
 import argparse
@@ -46,22 +47,26 @@ from matplotlib.collections import PolyCollection  # noqa: E402
 
 
 def read_ledger(case):
-    """The ledger of the run's first start as a dict of numpy columns."""
+    """The volume ledger as a dict of numpy columns: the files of every
+    start (a restarted run writes one per start time) joined in time."""
     root = Path(case) / "postProcessing" / "volumeLedger"
     starts = sorted(root.iterdir(), key=lambda p: float(p.name)) \
         if root.is_dir() else []
-    if not starts:
-        sys.exit(f"plot_run: no volume ledger in {root}")
     header, rows = None, []
-    for line in (starts[0] / "volumeLedger.dat").read_text().splitlines():
-        if line.startswith("#"):
-            words = line.lstrip("#").split()
-            if words and words[0] == "time":
-                header = words
-        elif line.strip():
-            rows.append([float(x) for x in line.split()])
+    for start in starts:
+        for line in (start / "volumeLedger.dat").read_text().splitlines():
+            if line.startswith("#"):
+                words = line.lstrip("#").split()
+                if words and words[0] == "time":
+                    header = words
+            elif line.strip():
+                row = [float(x) for x in line.split()]
+                # A restart from an earlier time replaces what followed it
+                while rows and rows[-1][0] >= row[0]:
+                    rows.pop()
+                rows.append(row)
     if header is None or not rows:
-        sys.exit(f"plot_run: {starts[0]}/volumeLedger.dat has no rows")
+        sys.exit(f"plot_run: no volume ledger rows in {root}")
     data = np.array(rows)
     return {name: data[:, i] for i, name in enumerate(header)}
 
