@@ -588,6 +588,7 @@ def sh_blocks(page):
                       flags=re.M | re.S)
 
 
+@pytest.mark.slow
 def test_from_interFoam_worked_example(tmp_path):
     """doc/from-interFoam.md on OpenFOAM's damBreak, step by step."""
     blocks = sh_blocks("doc/from-interFoam.md")
@@ -653,6 +654,7 @@ def test_from_interFoam_overrides_merge(tmp_path):
 # ---------------------------------------------------------------------------
 # The Python example
 
+@pytest.mark.slow
 def test_plot_run_example(tmp_path):
     """python/examples/plot_run.py on a drop splash with particles."""
     sys.path.insert(0, str(PROJECT / "python"))
