@@ -301,9 +301,11 @@ def frames(splash, tmp_path_factory):
     return output, result
 
 
-def test_render_frames(frames):
+def test_render_frames(frames, splash):
     """One PNG per surface time, of the requested size, not blank, with
-    the particles drawn; no ffmpeg: a message, no animation."""
+    the particles drawn where the log counts some out of the liquid (those
+    in it are not drawn); the mp4 of the case (tests/test_render.py reads
+    videos back)."""
     from matplotlib.image import imread
 
     output, result = frames
@@ -311,7 +313,11 @@ def test_render_frames(frames):
     assert [p.name for p in written] == [
         f"frame_{i:04d}.png" for i in range(len(TIMES))
     ]
-    for path in written:
+    spray = [int(n) for n in re.findall(
+        r"\(t = [^:]*: ([0-9]+) particles out of the liquid", result.output)]
+    assert len(spray) == len(TIMES)
+    assert max(spray) > 0
+    for path, outside in zip(written, spray):
         assert png_size(path) == SIZE
         pixels = imread(path)
         assert pixels.shape[:2] == (SIZE[1], SIZE[0])
@@ -322,12 +328,11 @@ def test_render_frames(frames):
             np.abs(rgb - np.array([0xd9, 0x48, 0x0f]) / 255) < 0.1, axis=-1
         )
         print(f"{path.name}: variance {rgb.var():.4f}, "
-              f"{int(orange.sum())} particle pixels")
-        assert orange.sum() > 0
-    if shutil.which("ffmpeg") is None:
-        assert "ffmpeg is not on PATH" in result.output
-    else:
-        assert (output / "hybridRender.mp4").stat().st_size > 0
+              f"{int(orange.sum())} particle pixels, {outside} particles "
+              "out of the liquid")
+        assert (orange.sum() > 0) == (outside > 0)
+    case, _, _ = splash
+    assert (output / f"{case.name}.mp4").stat().st_size > 0
 
 
 def test_render_bad_size(splash):
