@@ -335,3 +335,37 @@ def test_sphereSplash_tutorial(tmp_path):
         assert len(meshio.read(exports / f"body_{t}.ply").points) > 100
         meshio.read(exports / f"particles_{t}.ply")
     assert (case / "sphereSplash.foam").is_file()
+    files = load_paraview_script().case_files(case)
+    assert files["chi"] and files["surface"] and files["particles"]
+
+
+def load_paraview_script():
+    """bin/hybridParaView as a module (its file finding needs no
+    ParaView; the pipeline it builds is not run here)."""
+    import importlib.machinery
+    import importlib.util
+    loader = importlib.machinery.SourceFileLoader(
+        "hybridParaView", str(PROJECT / "bin" / "hybridParaView"))
+    spec = importlib.util.spec_from_loader("hybridParaView", loader)
+    module = importlib.util.module_from_spec(spec)
+    loader.exec_module(module)
+    return module
+
+
+def test_paraview_files(tmp_path):
+    """bin/hybridParaView finds the .foam file, chi, the surface and the
+    particle series of a case, and leaves out what the case lacks."""
+    script = load_paraview_script()
+    case = make_case(tmp_path / "a")
+    (case / "pool.foam").touch()
+    (case / "0.1" / "chi").write_text("")
+    files = script.case_files(case)
+    assert files["foam"] == case / "pool.foam"
+    assert files["chi"]
+    assert files["surface"].name == "hybridSurface.vtp.series"
+    assert files["particles"].name == "sphCloud.vtp.series"
+
+    bare = make_case(tmp_path / "b", particles=False, state=False)
+    files = script.case_files(bare)
+    assert not files["chi"] and files["particles"] is None
+    assert files["foam"] == bare / "pool.foam"
