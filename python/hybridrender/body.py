@@ -169,8 +169,10 @@ class Body:
         centre, rotation = pose
         surface = self.shape.mesh()
         surface.points = surface.points @ rotation.T + centre
-        return surface.compute_normals(cell_normals=False,
-                                       auto_orient_normals=True)
+        # Sharp edges (a box's) split: each face its own normals
+        return surface.compute_normals(
+            cell_normals=False, auto_orient_normals=True,
+            split_vertices=True, feature_angle=45.0)
 
 
 def find_body(root):

@@ -51,11 +51,12 @@ def case_vector(picture, up):
 
 
 def frame_action(action, domain, up, elevation, azimuth, aspect,
-                 least=0.3):
+                 least=0.3, margin=1.08):
     """The camera seeing the action box whole (or the domain's where
     there is no action), each side at least `least` times the domain's
     largest, from this elevation and azimuth [deg], for a picture of
-    width/height `aspect`."""
+    width/height `aspect`: the box's corners centred in the picture and
+    the nearest distance that keeps them all in it (with a margin)."""
     box = action or domain
     if box is None:
         box = (np.zeros(3), np.ones(3))
@@ -63,14 +64,28 @@ def frame_action(action, domain, up, elevation, azimuth, aspect,
     scale = np.ptp(np.array(domain), axis=0).max() if domain else \
         np.ptp(np.array([low, high]), axis=0).max()
     extent = np.maximum(high - low, least * max(scale, 1e-12))
-    focus = 0.5 * (low + high)
-    radius = 0.5 * np.linalg.norm(extent)
+    centre = 0.5 * (low + high)
     el, az = np.radians(elevation), np.radians(azimuth)
     direction = case_vector(
         [np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)], up)
-    half = np.radians(VIEW_ANGLE / 2)
-    if aspect < 1:
-        half = np.arctan(np.tan(half) * aspect)
-    distance = radius / np.sin(half)
+    vertical = case_vector([0, 0, 1], up)
+    right = np.cross(vertical, direction)
+    if np.linalg.norm(right) < 1e-9:            # looking straight down
+        right = case_vector([np.sin(az), -np.cos(az), 0], up)
+    right /= np.linalg.norm(right)
+    upward = np.cross(direction, right)
+    signs = np.array([[i, j, k] for i in (-1, 1) for j in (-1, 1)
+                      for k in (-1, 1)])
+    corners = 0.5 * signs * extent
+    across, along = corners @ right, corners @ upward
+    focus = centre + 0.5 * (across.max() + across.min()) * right \
+        + 0.5 * (along.max() + along.min()) * upward
+    corners = centre + corners - focus
+    tan_v = np.tan(np.radians(VIEW_ANGLE / 2))
+    tan_h = tan_v * aspect
+    depth = corners @ direction
+    distance = margin * np.max(np.maximum(
+        depth + np.abs(corners @ upward) / tan_v,
+        depth + np.abs(corners @ right) / tan_h))
     return Camera(position=focus + distance * direction, focus=focus,
-                  up=case_vector([0, 0, 1], up))
+                  up=vertical)

@@ -125,7 +125,8 @@ def render_frames(case, body, scanned, output, size=(800, 600),
                          render=False)
         if mesh is not None:
             plotter.add_mesh(mesh, color=BODY_COLOUR, name="body",
-                             smooth_shading=True, specular=0.2,
+                             smooth_shading=True, split_sharp_edges=True,
+                             specular=0.2,
                              render=False)
         else:
             plotter.remove_actor("body", render=False)
