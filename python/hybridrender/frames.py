@@ -114,7 +114,7 @@ def render_frames(case, body, scanned, output, size=(800, 600),
                           azimuth, width / height)
     plotter = pv.Plotter(off_screen=True, window_size=(width, height))
     plotter.set_background(BACKGROUND)
-    font = max(8, height // 45)
+    font = max(10, height // 40)
     stats = []
     for index, frame in enumerate(case.frames):
         surface = load_surface(frame)
@@ -145,7 +145,7 @@ def render_frames(case, body, scanned, output, size=(800, 600),
         plotter.add_text(top, position="upper_left", font_size=font,
                          color=TEXT_COLOUR, name="title", render=False)
         plotter.add_text(bottom, position="lower_left",
-                         font_size=max(6, font - 2), color=TEXT_COLOUR,
+                         font_size=max(8, font - 3), color=TEXT_COLOUR,
                          name="counts", render=False)
         camera.apply(plotter)
         plotter.render()
