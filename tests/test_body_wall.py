@@ -60,6 +60,11 @@ def test_particles_never_inside_the_body(case, shape):
     assert number(out, "min distance to the surface") >= 0
     assert number(out, "min relative normal U there") >= -1e-9
 
+    # Momentum: what the particles lose, the walls and the body get
+    assert number(out, "impulse to the walls") > 0
+    assert number(out, "impulse to the body") > 0
+    assert number(out, "momentum balance") < 1e-12
+
     # Seeding: nothing inside or from covered cells; the control does
     lines = out[out.index("cells covered by the body"):]
     assert number(lines, "cells covered by the body") > 0

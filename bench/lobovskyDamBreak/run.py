@@ -34,7 +34,11 @@ Measured, from function objects in the case's controlDict:
       80 mm (a height on a cell face takes the cell above); P* = p/(rho g
       H) with rho = 1000 kg/m^3, g = 9.81 m/s^2, H = 0.3 m, t* = t
       sqrt(g/H).  (p is relative to still air at the sensor height to
-      within rho_air g z, 1e-5 of rho g H.)  The first impact at a sensor:
+      within rho_air g z, 1e-5 of rho g H.)  With a cloud the sensor's
+      pressure also holds the particles' impacts: a `patchProbes` object
+      on the cloud's pImpact at the wall face nearest each sensor, added
+      to p (P* is the sum; the grid's share and the impacts' are written
+      too).  The first impact at a sensor:
       its largest P* from its arrival (first P* > 0.1) to 1.0 in t* later;
       the same for the experiment's event ("Fig18 peak event 5").
   water levels: a `probes` object on alpha.water every --level-interval
@@ -152,6 +156,8 @@ def functions_text(nx, ny, depth, level_interval):
                      for x, y in sensors)
     level = "\n".join(f"            ({x:.6g} {y:.6g} {z:.6g})"
                       for x, ys in gauges for y in ys)
+    face = "\n".join(f"            ({LENGTH:.6g} {y:.6g} {z:.6g})"
+                     for _, y in sensors)
     return f"""
 functions
 {{
@@ -168,6 +174,24 @@ functions
         probeLocations
         (
 {wall}
+        );
+    }}
+
+    // The particles' impacts at the sensors (hybrid; no such field in
+    // interFoam, whose probes then write nothing)
+    wallImpact
+    {{
+        type            patchProbes;
+        libs            ("libsampling.so");
+        executeControl  timeStep;
+        executeInterval 1;
+        writeControl    timeStep;
+        writeInterval   1;
+        patches         (rightWall);
+        fields          (pImpact);
+        probeLocations
+        (
+{face}
         );
     }}
 
@@ -355,12 +379,23 @@ def post_process(case, solver, results, nx, ny):
     pp = case / "postProcessing"
     t, p = read_probes(pp / "wallPressure" / "0" / "p")
     _, prgh = read_probes(pp / "wallPressure" / "0" / "p_rgh")
+    impact = np.zeros_like(p)
+    path = pp / "wallImpact" / "0" / "pImpact"
+    if path.exists():
+        ti, impact = read_probes(path)
+        if len(ti) != len(t) or np.abs(ti - t).max() > 1e-12:
+            raise SystemExit(f"{path}: not at the times of the p probes")
     header = ["t", "tstar"] + [f"{s}_Pstar" for s, _, _ in SENSORS] \
-        + [f"{s}_prgh_star" for s, _, _ in SENSORS]
+        + [f"{s}_prgh_star" for s, _, _ in SENSORS] \
+        + [f"{s}_grid_Pstar" for s, _, _ in SENSORS] \
+        + [f"{s}_impact_Pstar" for s, _, _ in SENSORS]
     write_csv(results / f"pressure_{solver}.csv", header,
-              [[float(ti), float(ti * TSCALE)] + list(map(float, pi / PSCALE))
+              [[float(ti), float(ti * TSCALE)]
+               + list(map(float, (pi + ii) / PSCALE))
                + list(map(float, qi / PSCALE))
-               for ti, pi, qi in zip(t, p, prgh)])
+               + list(map(float, pi / PSCALE))
+               + list(map(float, ii / PSCALE))
+               for ti, pi, qi, ii in zip(t, p, prgh, impact)])
     tl, alpha = read_probes(pp / "gaugeAlpha" / "0" / "alpha.water")
     dy = HEIGHT / ny
     h = alpha.reshape(len(tl), len(GAUGES), ny).sum(axis=2) * dy

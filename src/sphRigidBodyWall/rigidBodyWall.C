@@ -108,11 +108,17 @@ void Foam::sphBodyInteractionModels::rigidBodyWall::correct()
             << " in system/fvOptions)" << exit(FatalError);
     }
 
-    const wordList names(found.sortedToc());
-    bodies_.setSize(names.size());
-    forAll(names, i)
+    names_ = found.sortedToc();
+    bodies_.setSize(names_.size());
+    forAll(names_, i)
     {
-        bodies_[i] = found[names[i]];
+        bodies_[i] = found[names_[i]];
+    }
+
+    if (impulse_.size() != bodies_.size())
+    {
+        impulse_.setSize(bodies_.size(), Zero);
+        angularImpulse_.setSize(bodies_.size(), Zero);
     }
 
     solidFraction_.setSize(mesh_.nCells());
@@ -138,8 +144,9 @@ bool Foam::sphBodyInteractionModels::rigidBodyWall::contact
     bool found = false;
     scalar deepest = GREAT;
 
-    for (const rigidBody* b : bodies_)
+    forAll(bodies_, bodyi)
     {
+        const rigidBody* b = bodies_[bodyi];
         const rigidBody::surfaceInfo s = b->nearestSurface(x, b->trial());
 
         if (s.distance < skin && s.distance < deepest)
@@ -149,10 +156,89 @@ bool Foam::sphBodyInteractionModels::rigidBodyWall::contact
             info.target = s.surfacePoint + skin*s.normal;
             info.normal = s.normal;
             info.velocity = s.velocity;
+            info.body = bodyi;
         }
     }
 
     return found;
+}
+
+
+void Foam::sphBodyInteractionModels::rigidBodyWall::addImpulse
+(
+    const contactInfo& info,
+    const vector& J
+)
+{
+    const rigidBody& b = *bodies_[info.body];
+
+    impulse_[info.body] += J;
+    angularImpulse_[info.body] += (b.arm(info.target, b.trial()) ^ J);
+}
+
+
+void Foam::sphBodyInteractionModels::rigidBodyWall::applyImpulses()
+{
+    Pstream::listCombineGather(impulse_, plusEqOp<vector>());
+    Pstream::listCombineScatter(impulse_);
+    Pstream::listCombineGather(angularImpulse_, plusEqOp<vector>());
+    Pstream::listCombineScatter(angularImpulse_);
+
+    forAll(names_, bodyi)
+    {
+        mesh_.lookupObjectRef<rigidBody>(names_[bodyi]).addImpulse
+        (
+            impulse_[bodyi],
+            angularImpulse_[bodyi]
+        );
+    }
+
+    impulse_ = Zero;
+    angularImpulse_ = Zero;
+}
+
+
+void Foam::sphBodyInteractionModels::rigidBodyWall::writeImpulses
+(
+    dictionary& dict
+) const
+{
+    forAll(names_, bodyi)
+    {
+        dictionary bodyDict;
+        bodyDict.set("impulse", bodies_[bodyi]->pendingImpulse());
+        bodyDict.set
+        (
+            "angularImpulse",
+            bodies_[bodyi]->pendingAngularImpulse()
+        );
+        dict.set(names_[bodyi], bodyDict);
+    }
+}
+
+
+void Foam::sphBodyInteractionModels::rigidBodyWall::restoreImpulses
+(
+    const dictionary& dict
+)
+{
+    for (const entry& e : dict)
+    {
+        const word& name = e.keyword();
+        if (!e.isDict() || !mesh_.foundObject<rigidBody>(name))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry '" << name << "' is not a rigid body of the"
+                << " mesh (bodies: "
+                << mesh_.lookupClass<rigidBody>().sortedToc() << ")"
+                << exit(FatalIOError);
+        }
+        mesh_.lookupObjectRef<rigidBody>(name).restoreImpulse
+        (
+            e.dict().get<vector>("impulse"),
+            e.dict().get<vector>("angularImpulse")
+        );
+    }
 }
 
 

@@ -94,6 +94,14 @@ class rigidBodyWall
         //- The bodies of the mesh, in the order of their names
         List<const rigidBody*> bodies_;
 
+        //- Their names (the registry's)
+        wordList names_;
+
+        //- Impulse and angular impulse about the centre (at the end of
+        //  the step) given to each body in this move, on this processor
+        List<vector> impulse_;
+        List<vector> angularImpulse_;
+
 
     // Private Member Functions
 
@@ -131,6 +139,20 @@ public:
 
         //- Find the bodies, take their end-of-step state and solid fraction
         virtual void correct();
+
+        //- Add a particle's impulse J at the contact point to its body
+        virtual void addImpulse(const contactInfo& info, const vector& J);
+
+        //- Sum the move's impulses over the processors, give them to the
+        //  bodies (rigidBody::addImpulse) and start again from zero
+        virtual void applyImpulses();
+
+        //- For each body (by name) its received, unused impulses:
+        //  impulse and angularImpulse
+        virtual void writeImpulses(dictionary& dict) const;
+
+        //- Give the bodies the impulses of writeImpulses' dictionary
+        virtual void restoreImpulses(const dictionary& dict);
 
         //- Inside a body or within the skin of its surface
         virtual bool contact

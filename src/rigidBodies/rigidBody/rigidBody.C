@@ -249,7 +249,11 @@ Foam::rigidBody::rigidBody
     trial_(),
     vPrev_(Zero),
     omegaPrev_(Zero),
-    motion_()
+    motion_(),
+    impulse_(Zero),
+    angularImpulse_(Zero),
+    pendingImpulse_(Zero),
+    pendingAngularImpulse_(Zero)
 {
     checkEntries
     (
@@ -472,11 +476,12 @@ void Foam::rigidBody::solve
     const vector a((current_.v - vPrev_)/deltaT);
     const vector alpha((current_.omega - omegaPrev_)/deltaT);
 
-    vector F(fluidForce + mass_*g + mv*a);
+    vector F(fluidForce + mass_*g + mv*a + impulse_/deltaT);
     vector tau
     (
         fluidTorque
       + (current_.Q & (Jv & (current_.Q.T() & alpha)))
+      + angularImpulse_/deltaT
     );
 
     if (emptyDir_ >= 0)
@@ -508,6 +513,25 @@ void Foam::rigidBody::commit()
     {
         motion_->newTime();
     }
+
+    impulse_ = pendingImpulse_;
+    angularImpulse_ = pendingAngularImpulse_;
+    pendingImpulse_ = Zero;
+    pendingAngularImpulse_ = Zero;
+}
+
+
+void Foam::rigidBody::addImpulse(const vector& J, const vector& L)
+{
+    pendingImpulse_ += J;
+    pendingAngularImpulse_ += L;
+}
+
+
+void Foam::rigidBody::restoreImpulse(const vector& J, const vector& L)
+{
+    impulse_ = J;
+    angularImpulse_ = L;
 }
 
 

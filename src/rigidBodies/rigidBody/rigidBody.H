@@ -194,6 +194,16 @@ private:
         //- The rigid-body integrator (twoWay)
         autoPtr<sixDoFRigidBodyMotion> motion_;
 
+        //- Impulse [N s] and angular impulse [N m s] about the centre that
+        //  other objects (the particles of a cloud) gave the body in the
+        //  last step: a force impulse_/deltaT in this step's solve
+        vector impulse_;
+        vector angularImpulse_;
+
+        //- Impulses given during this step, for the next step's solve
+        vector pendingImpulse_;
+        vector pendingAngularImpulse_;
+
 
     // Private Member Functions
 
@@ -363,8 +373,43 @@ public:
                 const scalar time
             );
 
-            //- Accept the state computed by solve() as the new current one
+            //- Accept the state computed by solve() as the new current one;
+            //  the impulses given during the step become the next step's
             void commit();
+
+            //- Give the body an impulse J [N s] and an angular impulse L
+            //  [N m s] about its centre, the same on every processor (a
+            //  sum over them).  Received after this step's solve, they act
+            //  in the next step's solve as a force J/deltaT and a torque
+            //  L/deltaT (twoWay; a prescribed body ignores them)
+            void addImpulse(const vector& J, const vector& L);
+
+            //- The impulses given during this step (for the next solve)
+            const vector& pendingImpulse() const
+            {
+                return pendingImpulse_;
+            }
+
+            const vector& pendingAngularImpulse() const
+            {
+                return pendingAngularImpulse_;
+            }
+
+            //- The impulses of this step's solve
+            const vector& impulse() const
+            {
+                return impulse_;
+            }
+
+            const vector& angularImpulse() const
+            {
+                return angularImpulse_;
+            }
+
+            //- On a restart: the impulses that the run, had it gone on,
+            //  would have used in its next solve (pendingImpulse() as it
+            //  was written)
+            void restoreImpulse(const vector& J, const vector& L);
 
 
         // I-O

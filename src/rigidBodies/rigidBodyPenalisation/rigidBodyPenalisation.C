@@ -195,6 +195,10 @@ void Foam::fv::rigidBodyPenalisation::commit()
         << tab << k.omega.x() << tab << k.omega.y() << tab << k.omega.z()
         << tab << force_.x() << tab << force_.y() << tab << force_.z()
         << tab << torque_.x() << tab << torque_.y() << tab << torque_.z()
+        << tab << particleForce_.x() << tab << particleForce_.y()
+        << tab << particleForce_.z()
+        << tab << particleTorque_.x() << tab << particleTorque_.y()
+        << tab << particleTorque_.z()
         << endl;
 }
 
@@ -220,6 +224,8 @@ void Foam::fv::rigidBodyPenalisation::writeState() const
     state.set("insideAngularMomentum", Lin_);
     state.set("force", force_);
     state.set("torque", torque_);
+    state.set("particleForce", particleForce_);
+    state.set("particleTorque", particleTorque_);
 
     // Full precision whatever writePrecision says: a restart continues
     // the body from these numbers
@@ -261,7 +267,7 @@ void Foam::fv::rigidBodyPenalisation::writeFileHeader()
     (
         os,
         "Rigid body " + name_ + " (force and torque: fluid on"
-        " body, without the body's weight)"
+        " body, without the body's weight; FP, TP: the particles' impacts)"
     );
     writeHeaderValue(os, "mass", body_->mass());
     writeHeaderValue(os, "volume", body_->volume());
@@ -269,7 +275,8 @@ void Foam::fv::rigidBodyPenalisation::writeFileHeader()
     const wordList cols
     ({
         "x", "y", "z", "vx", "vy", "vz", "qw", "qx", "qy", "qz",
-        "omegax", "omegay", "omegaz", "Fx", "Fy", "Fz", "Tx", "Ty", "Tz"
+        "omegax", "omegay", "omegaz", "Fx", "Fy", "Fz", "Tx", "Ty", "Tz",
+        "FPx", "FPy", "FPz", "TPx", "TPy", "TPz"
     });
     for (const word& col : cols)
     {
@@ -354,6 +361,8 @@ Foam::fv::rigidBodyPenalisation::rigidBodyPenalisation
     Lin_(Zero),
     force_(Zero),
     torque_(Zero),
+    particleForce_(Zero),
+    particleTorque_(Zero),
     trialTime_(mesh.time().value())
 {
     fieldNames_.setSize(1, UName_);
@@ -607,6 +616,8 @@ void Foam::fv::rigidBodyPenalisation::correct(volVectorField& U)
 
     force_ = Fpen - Min*g + (Pin - Pin0_)/deltaT;
     torque_ = surfaceTorque(rho, U);
+    particleForce_ = body_->impulse()/deltaT;
+    particleTorque_ = body_->angularImpulse()/deltaT;
     if (debug)
     {
         Info<< "    rigidBodyPenalisation " << name_ << ": F_pen " << Fpen

@@ -250,6 +250,11 @@ class rigidBodyPenalisation
         vector force_;
         vector torque_;
 
+        //- Force and torque of the particles' impacts in this step (the
+        //  body's impulses of the last step over this step's deltaT)
+        vector particleForce_;
+        vector particleTorque_;
+
         //- End time of the current step
         scalar trialTime_;
 

@@ -23,7 +23,10 @@ Description
       (walls and the body reflect them); after every step none is inside
       the body at its end-of-step state, none is lost, and the particles
       put out to its surface move away from it or along it (relative
-      normal velocity >= 0);
+      normal velocity >= 0); the momentum the particles lose in each
+      move is what the walls (the cloud's pImpact over the faces and the
+      step, along their normals) and the body (its received impulse) get,
+      to round-off;
     - seeding: with every cell a surface cell and the liquid fast, the
       underResolvedCell model makes no particle inside the body and takes
       nothing from cells whose centre the body covers; the same model
@@ -62,6 +65,40 @@ unitChecks check;
 
 //- Number of particles inside the body at its end-of-step state, and the
 //  smallest signed distance
+//- Total momentum of the particles, and the sum of its magnitudes
+vector momentum(const sphCloud& cloud, scalar& scale)
+{
+    vector P(Zero);
+    scale = 0;
+    for (const sphParcel& p : cloud)
+    {
+        P += p.rho()*p.volume()*p.U();
+        scale += p.rho()*p.volume()*mag(p.U());
+    }
+    reduce(P, sumOp<vector>());
+    reduce(scale, sumOp<scalar>());
+    return P;
+}
+
+
+//- The impulse the walls got in the last move, from the cloud's pImpact
+vector wallImpulse(const sphCloud& cloud, const fvMesh& mesh, scalar dt)
+{
+    const volScalarField& pImpact = cloud.impactPressure();
+    vector W(Zero);
+    forAll(mesh.boundary(), patchi)
+    {
+        const scalarField& pp = pImpact.boundaryField()[patchi];
+        const vectorField& Sf = mesh.Sf().boundaryField()[patchi];
+        forAll(pp, i)
+        {
+            W += pp[i]*dt*Sf[i];
+        }
+    }
+    return returnReduce(W, sumOp<vector>());
+}
+
+
 label countInside(const sphCloud& cloud, const rigidBody& body, scalar& dMin)
 {
     label n = 0;
@@ -124,14 +161,28 @@ int main(int argc, char *argv[])
         scalar dMinAll = GREAT;
         scalar unMin = GREAT;
         scalar t = 0;
+        scalar balanceMax = 0;
+        vector wallTotal(Zero);
+        vector bodyTotal(Zero);
 
         for (label step = 0; step < 40; ++step)
         {
             body.solve(Zero, Zero, g, dt, dt, t + dt);
 
+            scalar scale;
+            const vector P0(momentum(cloud, scale));
+
             cloud.moveParticles(dt);
             nHits += cloud.nBodyHits();
             nStuck += cloud.nBodyStuck();
+
+            scalar scale1;
+            const vector P1(momentum(cloud, scale1));
+            const vector W(wallImpulse(cloud, mesh, dt));
+            const vector& J = body.pendingImpulse();
+            balanceMax = max(balanceMax, mag(P0 - P1 - W - J)/scale);
+            wallTotal += W;
+            bodyTotal += J;
 
             scalar dMin;
             nInsideMax = max(nInsideMax, countInside(cloud, body, dMin));
@@ -163,6 +214,9 @@ int main(int argc, char *argv[])
             << "min distance to the surface " << dMinAll << nl
             << "min relative normal U there " << unMin << nl
             << "body centre at the end      " << body.current().centre << nl
+            << "impulse to the walls        " << mag(wallTotal) << nl
+            << "impulse to the body         " << mag(bodyTotal) << nl
+            << "momentum balance            " << balanceMax << nl
             << endl;
 
         check(cloud.nParticles() == n0, "no particle lost");
@@ -171,6 +225,12 @@ int main(int argc, char *argv[])
         check(nInsideMax == 0, "no particle inside the body");
         check(dMinAll >= 0, "every particle outside the surface");
         check(unMin >= -1e-9, "no particle approaching at the surface");
+        check(mag(bodyTotal) > 0, "the body got the particles' impulses");
+        check
+        (
+            balanceMax < 1e-12,
+            "the particles' momentum goes to the walls and the body"
+        );
     }
 
     // 2. Seeding: every cell a surface cell, the liquid fast upward

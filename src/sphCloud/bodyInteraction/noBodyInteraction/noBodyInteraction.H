@@ -89,6 +89,22 @@ public:
         {
             return false;
         }
+
+        //- Never called: no contact
+        virtual void addImpulse(const contactInfo&, const vector&)
+        {}
+
+        //- No bodies to give impulses to
+        virtual void applyImpulses()
+        {}
+
+        //- Nothing to write
+        virtual void writeImpulses(dictionary&) const
+        {}
+
+        //- Nothing to restore
+        virtual void restoreImpulses(const dictionary&)
+        {}
 };
 
 

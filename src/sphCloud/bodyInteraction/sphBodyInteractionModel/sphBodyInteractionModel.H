@@ -28,6 +28,13 @@ Description
     points inside a body; absorption puts no liquid where the bodies are
     (the solid fraction counts as full).
 
+    The momentum a body takes from the particles it reflects comes back to
+    it: addImpulse() during the move, applyImpulses() after it (collective:
+    summed over the processors, then given to the bodies, which feel it in
+    the next step).  The cloud writes what the bodies have received and
+    not yet used (writeImpulses) and hands it back on a restart
+    (restoreImpulses), so a restarted run continues as the run would have.
+
     The model is the cloud's own (sphCloud::bodyInteraction()); the bodies
     themselves belong to other libraries, and a model that reaches them is
     loaded with them (libs in system/controlDict).  The default, none,
@@ -105,6 +112,9 @@ public:
 
         //- Velocity of the body's surface there
         vector velocity;
+
+        //- Which body (the model's own index)
+        label body;
     };
 
 
@@ -194,6 +204,21 @@ public:
 
         //- Is the point inside a body?
         virtual bool inside(const point& x) const = 0;
+
+        //- A particle at the contact of info gave its body the impulse J
+        //  [N s] (this processor's, during the move)
+        virtual void addImpulse(const contactInfo& info, const vector& J) = 0;
+
+        //- Give each body the impulses of this move, summed over the
+        //  processors (collective; after every move)
+        virtual void applyImpulses() = 0;
+
+        //- Write the impulses the bodies have received and not yet used
+        virtual void writeImpulses(dictionary& dict) const = 0;
+
+        //- On a restart, give the bodies the impulses written at the start
+        //  time (the dictionary of writeImpulses; dict is named in errors)
+        virtual void restoreImpulses(const dictionary& dict) = 0;
 
         //- Solid fraction of each cell at the state of the last correct()
         //  (empty if not active)

@@ -14,6 +14,8 @@ License
 #include "PstreamReduceOps.H"
 #include "entryCheck.H"
 #include "IOField.H"
+#include "wallPolyPatch.H"
+#include "surfaceFields.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -108,6 +110,59 @@ void Foam::sphCloud::readOutflow()
         const IOdictionary dict(io);
         outflowVolume_ = dict.get<scalar>("volume");
         nOutflow_ = dict.get<label>("particles");
+    }
+}
+
+
+Foam::IOobject Foam::sphCloud::bodyImpulseIO() const
+{
+    return IOobject
+    (
+        "bodyImpulse",
+        time().timeName(),
+        "uniform"/cloud::prefix/name(),
+        db(),
+        IOobject::READ_IF_PRESENT,
+        IOobject::NO_WRITE,
+        false
+    );
+}
+
+
+void Foam::sphCloud::readBodyImpulses()
+{
+    IOobject io(bodyImpulseIO());
+    if (io.typeHeaderOk<IOdictionary>(true))
+    {
+        const IOdictionary dict(io);
+        bodyInteraction_->restoreImpulses(dict);
+    }
+}
+
+
+void Foam::sphCloud::setImpactPressure
+(
+    const scalarField& impulse,
+    const scalar dt
+)
+{
+    volScalarField::Boundary& pb = impactPressure_->boundaryFieldRef();
+    const label nInternal = mesh_.nInternalFaces();
+
+    forAll(pb, patchi)
+    {
+        const polyPatch& pp = mesh_.boundaryMesh()[patchi];
+        if (!isA<wallPolyPatch>(pp))
+        {
+            continue;
+        }
+
+        scalarField& pf = pb[patchi];
+        const scalarField& magSf = mesh_.magSf().boundaryField()[patchi];
+        forAll(pf, i)
+        {
+            pf[i] = impulse[pp.start() + i - nInternal]/(magSf[i]*dt);
+        }
     }
 }
 
@@ -239,18 +294,44 @@ Foam::sphCloud::sphCloud
     nOutflow_(0),
     bodyInteraction_(),
     nBodyHits_(0),
-    nBodyStuck_(0)
+    nBodyStuck_(0),
+    impactPressure_()
 {
     readProperties();
 
     bodyInteraction_ =
         sphBodyInteractionModel::New(subModels_, mesh_, restitution_);
 
+    if (active_)
+    {
+        // Recomputed by every move: not read on a restart
+        impactPressure_.reset
+        (
+            new volScalarField
+            (
+                IOobject
+                (
+                    "pImpact",
+                    time().timeName(),
+                    mesh_,
+                    IOobject::NO_READ,
+                    IOobject::AUTO_WRITE
+                ),
+                mesh_,
+                dimensionedScalar(dimPressure, Zero)
+            )
+        );
+    }
+
     if (readFields)
     {
         sphParcel::readFields(*this);
         checkParticles();
         readOutflow();
+        if (active_ && bodyInteraction_->active())
+        {
+            readBodyImpulses();
+        }
     }
 }
 
@@ -367,6 +448,10 @@ Foam::scalar Foam::sphCloud::moveParticles
     sphParcel::trackingData td(*this, restitution_);
     td.setEndVelocity(endVelocity);
 
+    // The normal impulses the particles give the boundary faces
+    scalarField wallImpulse(mesh_.nBoundaryFaces(), Zero);
+    td.setWallImpulse(&wallImpulse);
+
     // The bodies at the end of the step: the particles end outside them
     const bool bodies = bodyInteraction_->active();
     if (bodies)
@@ -377,8 +462,12 @@ Foam::scalar Foam::sphCloud::moveParticles
 
     Cloud<sphParcel>::move(*this, td, dt);
 
+    setImpactPressure(wallImpulse, dt);
+
     if (bodies)
     {
+        bodyInteraction_->applyImpulses();
+
         nBodyHits_ = returnReduce(td.nBodyHits(), sumOp<label>());
         nBodyStuck_ = returnReduce(td.nBodyStuck(), sumOp<label>());
 
@@ -422,6 +511,21 @@ void Foam::sphCloud::writeFields() const
         time().writeCompression(),
         true
     );
+
+    if (active_ && bodyInteraction_->active())
+    {
+        IOobject bio(bodyImpulseIO());
+        bio.readOpt() = IOobject::NO_READ;
+        IOdictionary impulses(bio);
+        bodyInteraction_->writeImpulses(impulses);
+        impulses.regIOobject::writeObject
+        (
+            IOstream::ASCII,
+            IOstream::currentVersion,
+            time().writeCompression(),
+            true
+        );
+    }
     IOstream::defaultPrecision(oldPrecision);
 }
 

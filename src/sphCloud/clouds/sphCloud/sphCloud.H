@@ -27,6 +27,17 @@ Description
     (kernels, neighbour search, forces) live in other classes that act on
     the particles between moves.
 
+    The walls take the particles' momentum: every reflection gives its
+    wall face the normal impulse m (1 + e) U_n of the velocity the particle
+    keeps, and after each move the cloud's field pImpact [Pa] holds, on the
+    wall patches, those impulses over the face area and the step: the
+    pressure of the particles' impacts in that step, to add to the grid's
+    p where the wall pressure is measured (zero inside the domain and on
+    other patches; written with the fields).  Bodies get theirs through the
+    body interaction model; the impulses they have received and not yet
+    used are written to \<time\>/uniform/lagrangian/\<name\>/bodyImpulse
+    and given back to them on a restart.
+
     With \c active false nothing is evolved: the entry points return at once
     and only the (possibly empty) particle list read at start is kept.
     A missing constant/sphCloudProperties means "no cloud"; test it with
@@ -97,6 +108,7 @@ SourceFiles
 #include "sphParcel.H"
 #include "fvMesh.H"
 #include "IOdictionary.H"
+#include "volFields.H"
 #include "Switch.H"
 #include "wordList.H"
 #include "sphBodyInteractionModel.H"
@@ -154,6 +166,10 @@ class sphCloud
         label nBodyHits_;
         label nBodyStuck_;
 
+        //- Pressure [Pa] of the particles' impacts on the wall faces in
+        //  the last move (allocated when active)
+        autoPtr<volScalarField> impactPressure_;
+
 
     // Private Member Functions
 
@@ -169,6 +185,16 @@ class sphCloud
 
         //- Read the outflow totals of the current time, if written
         void readOutflow();
+
+        //- The bodies' received, unused impulses at the current time
+        IOobject bodyImpulseIO() const;
+
+        //- On a restart: give the bodies their impulses back
+        void readBodyImpulses();
+
+        //- Set pImpact on the walls from the normal impulses (of every
+        //  boundary face) of a move of length dt
+        void setImpactPressure(const scalarField& impulse, const scalar dt);
 
         //- FatalError naming the file and the particle if a particle read
         //  at the start is not one the run can continue: its cell, tet
@@ -262,6 +288,13 @@ public:
             const sphBodyInteractionModel& bodyInteraction() const
             {
                 return *bodyInteraction_;
+            }
+
+            //- Pressure [Pa] of the particles' impacts on the walls in the
+            //  last move (active clouds only)
+            const volScalarField& impactPressure() const
+            {
+                return *impactPressure_;
             }
 
             //- Particles put back out of a body in the last move, and those

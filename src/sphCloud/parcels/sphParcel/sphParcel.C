@@ -41,6 +41,7 @@ Foam::sphParcel::trackingData::trackingData
     outflowVolume_(0),
     nOutflow_(0),
     bodies_(nullptr),
+    wallImpulse_(nullptr),
     nBodyHits_(0),
     nBodyStuck_(0)
 {
@@ -170,23 +171,35 @@ void Foam::sphParcel::hitWallPatch(Cloud<sphParcel>&, trackingData& td)
     // Unit normal of the wall face, out of the domain
     const vector nw = normal();
 
+    const scalar e = td.restitution();
     const scalar Un = U_ & nw;
 
     // Only a particle moving into the wall is reflected; one already moving
     // away (e.g. after an earlier reflection in the same step) is left alone
     if (Un > 0)
     {
-        U_ -= (1 + td.restitution())*Un*nw;
+        U_ -= (1 + e)*Un*nw;
     }
 
-    // The end-of-step velocity meets the same wall
+    // The end-of-step velocity meets the same wall.  The velocity the
+    // particle keeps (UEnd in an SPH step) gives the wall its momentum
+    scalar UKeptn = Un;
     if (td.endVelocity())
     {
-        const scalar UEndn = UEnd_ & nw;
-        if (UEndn > 0)
+        UKeptn = UEnd_ & nw;
+        if (UKeptn > 0)
         {
-            UEnd_ -= (1 + td.restitution())*UEndn*nw;
+            UEnd_ -= (1 + e)*UKeptn*nw;
         }
+    }
+
+    if (UKeptn > 0)
+    {
+        td.addWallImpulse
+        (
+            face() - mesh().nInternalFaces(),
+            rho_*volume_*(1 + e)*UKeptn
+        );
     }
 }
 
@@ -202,6 +215,7 @@ void Foam::sphParcel::hitBodies(Cloud<sphParcel>& cloud, trackingData& td)
 
     const vector& n = info.normal;
     const scalar e = td.bodies()->restitution();
+    const vector UKept0(td.endVelocity() ? UEnd_ : U_);
 
     // The velocity relative to the surface: only an approach is reflected
     const scalar Un = (U_ - info.velocity) & n;
@@ -216,6 +230,13 @@ void Foam::sphParcel::hitBodies(Cloud<sphParcel>& cloud, trackingData& td)
         {
             UEnd_ -= (1 + e)*UEndn*n;
         }
+    }
+
+    // What the particle's kept velocity lost, the body gets
+    const vector J(rho_*volume_*(UKept0 - (td.endVelocity() ? UEnd_ : U_)));
+    if (magSqr(J) > 0)
+    {
+        td.bodies()->addImpulse(info, J);
     }
 
     // Out to the surface through the mesh, with no change of the step

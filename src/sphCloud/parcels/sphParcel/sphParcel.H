@@ -48,6 +48,13 @@ Description
     normal part of its velocity relative to the surface's is reflected with
     the body's restitution (hitBodies).
 
+    What a wall or a body takes from a particle, it gets: the particle's
+    momentum change m (U_before - U_after) of the velocity it keeps after
+    the step (UEnd in an SPH step) is added to the wall face's normal
+    impulse (trackingData::wallImpulse, from which the cloud makes the wall
+    pressure of the impacts, sphCloud::impactPressure) or given to the body
+    (sphBodyInteractionModel::addImpulse).
+
 Usage
     \verbatim
     sphParcel::trackingData td(cloud, 0.5);     // restitution coefficient
@@ -144,7 +151,12 @@ public:
             label nOutflow_;
 
             //- The moving bodies, or nullptr when there are none
-            const sphBodyInteractionModel* bodies_;
+            sphBodyInteractionModel* bodies_;
+
+            //- Normal impulse [N s] given to each boundary face (index
+            //  face - nInternalFaces; out of the domain positive), or
+            //  nullptr when not collected
+            scalarField* wallImpulse_;
 
             //- Particles put back out of a body in this move
             label nBodyHits_;
@@ -206,14 +218,30 @@ public:
             }
 
             //- The moving bodies (nullptr: none)
-            const sphBodyInteractionModel* bodies() const
+            sphBodyInteractionModel* bodies() const
             {
                 return bodies_;
             }
 
-            void setBodies(const sphBodyInteractionModel* bodies)
+            void setBodies(sphBodyInteractionModel* bodies)
             {
                 bodies_ = bodies;
+            }
+
+            //- Collect the walls' normal impulses into the given field of
+            //  the boundary faces (nullptr: not collected)
+            void setWallImpulse(scalarField* impulse)
+            {
+                wallImpulse_ = impulse;
+            }
+
+            //- Add the normal impulse J [N s] given to boundary face facei
+            void addWallImpulse(const label facei, const scalar J)
+            {
+                if (wallImpulse_)
+                {
+                    (*wallImpulse_)[facei] += J;
+                }
             }
 
             label nBodyHits() const

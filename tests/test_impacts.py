@@ -1,0 +1,180 @@
+"""What the particles' impacts give the walls and the bodies.
+
+A particle reflected by a wall or a body gives it the momentum its kept
+velocity loses (the unit test Test-sphBodyWall checks the balance to
+round-off, tests/test_body_wall.py).  In the solver:
+
+- a body gets the impulses of one step in the next step's 6-DoF solve,
+  and its log (postProcessing/rigidBody) has them as the force FP and the
+  torque TP; what it has received and not yet used is written with the
+  cloud (uniform/lagrangian/sphCloud/bodyImpulse) and given back on a
+  restart, so a restart continues as the run would have: an impulse
+  written there acts as the force J/deltaT in the first step after it;
+- a name there that is no body of the mesh is a FatalIOError naming the
+  file;
+- the walls get the cloud's field pImpact: on wall faces the impulses of
+  the step over the face area and deltaT, zero elsewhere; a drop splash
+  whose spray reaches the tank's walls has such impacts, at least once
+  per time step's worth of particles, and never a negative one.
+"""
+
+import re
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+from foamlib import FoamCase, FoamFile
+
+from conftest import PROJECT, run
+
+CASES = Path(__file__).resolve().parent / "cases"
+BODY_COLUMNS = ("time x y z vx vy vz qw qx qy qz omegax omegay omegaz "
+                "Fx Fy Fz Tx Ty Tz FPx FPy FPz TPx TPy TPz").split()
+
+
+def body_log(case, start="0"):
+    dat = Path(case) / "postProcessing" / "rigidBody" / start / \
+        "rigidBody.dat"
+    data = np.loadtxt(dat, comments="#", ndmin=2)
+    assert data.shape[1] == len(BODY_COLUMNS)
+    return {name: data[:, i] for i, name in enumerate(BODY_COLUMNS)}
+
+
+def body_case(tmp_path, name="body"):
+    """rigidBody2D (a heavy cylinder in a tank) with the default cloud and
+    the bodies as walls for it, 0.02 s, written at 0.01 s."""
+    case = tmp_path / name
+    shutil.copytree(CASES / "rigidBody2D", case)
+    shutil.copytree(case / "0.orig", case / "0")
+    props = case / "constant" / "sphCloudProperties"
+    shutil.copy(PROJECT / "etc" / "caseDicts" / "sphCloudProperties", props)
+    cloud = FoamFile(props)
+    cloud["subModels"]["bodyInteractionModel"] = "rigidBodyWall"
+    FoamFile(case / "constant" / "rigidBodyProperties")["density"] = 2000
+    control = FoamCase(case).control_dict
+    control["libs"] = ["librigidBodies.so", "libsphRigidBodyWall.so"]
+    control["endTime"] = 0.02
+    control["writeInterval"] = 0.01
+    control["writePrecision"] = 17
+    run(["blockMesh"], case)
+    run(["setFields"], case)
+    return case
+
+
+def restart(case, dest, end, impulses=None):
+    """A copy of case restarted from its latest time to end, with the
+    bodyImpulse entries of that time replaced by impulses."""
+    shutil.copytree(case, dest, ignore=shutil.ignore_patterns(
+        "postProcessing", "log.*"))
+    latest = max((p for p in dest.iterdir() if re.fullmatch(
+        r"[0-9.]+", p.name) and p.name != "0"), key=lambda p: float(p.name))
+    path = latest / "uniform" / "lagrangian" / "sphCloud" / "bodyImpulse"
+    if impulses is not None:
+        text = path.read_text()
+        body = re.search(r"^rigidBody\s*\{.*?^\}", text, flags=re.M | re.S)
+        assert body, path
+        text = text[:body.start()] + impulses + text[body.end():]
+        path.write_text(text)
+    control = FoamCase(dest).control_dict
+    control["startFrom"] = "latestTime"
+    control["endTime"] = end
+    return latest.name, path
+
+
+@pytest.fixture(scope="module")
+def body_run(tmp_path_factory):
+    case = body_case(tmp_path_factory.mktemp("impacts"))
+    run(["hybridInterFoam"], case)
+    return case
+
+
+def test_the_unused_impulses_are_written(body_run):
+    path = body_run / "0.02" / "uniform" / "lagrangian" / "sphCloud" / \
+        "bodyImpulse"
+    written = FoamFile(path)
+    assert list(written["rigidBody"]["impulse"]) == [0, 0, 0]
+    assert list(written["rigidBody"]["angularImpulse"]) == [0, 0, 0]
+    log = body_log(body_run)
+    for c in ("FPx", "FPy", "FPz", "TPx", "TPy", "TPz"):
+        assert np.all(log[c] == 0), c
+
+
+def test_a_restart_gives_the_body_its_impulses(body_run, tmp_path):
+    J, L = 0.002, 3e-5
+    plain = tmp_path / "plain"
+    start, _ = restart(body_run, plain, 0.025)
+    run(["hybridInterFoam"], plain)
+    pushed = tmp_path / "pushed"
+    restart(body_run, pushed, 0.025, impulses=(
+        f"rigidBody {{ impulse (0 {J} 0); angularImpulse (0 0 {L}); }}"))
+    run(["hybridInterFoam"], pushed)
+
+    a = body_log(plain, start)
+    b = body_log(pushed, start)
+    dt = b["time"][0] - float(start)
+    print(f"first step after the restart: dt {dt:.3g} s, FPy "
+          f"{b['FPy'][0]:.6g} N (J/dt {J / dt:.6g}), TPz {b['TPz'][0]:.6g}"
+          f", vy {a['vy'][0]:.6g} -> {b['vy'][0]:.6g} m/s")
+    assert a["FPy"][0] == 0
+    assert b["FPy"][0] == pytest.approx(J / dt, rel=1e-9)
+    assert b["TPz"][0] == pytest.approx(L / dt, rel=1e-9)
+    assert b["FPx"][0] == 0 and b["FPz"][0] == 0
+    # The push moves the body: upwards, by less than J over its own mass
+    # (the fluid and the virtual mass take part)
+    dat = pushed / "postProcessing" / "rigidBody" / start / "rigidBody.dat"
+    mass = float(re.search(r"^#\s*mass\s*:\s*(\S+)", dat.read_text(),
+                           flags=re.M).group(1))
+    dv = b["vy"][0] - a["vy"][0]
+    assert 0 < dv < 1.2 * J / mass
+    # Used once: the step after it has no push of its own
+    if len(b["FPy"]) > 1:
+        assert b["FPy"][1] == 0
+
+
+def test_an_unknown_body_in_the_impulses_is_refused(body_run, tmp_path):
+    case = tmp_path / "unknown"
+    _, path = restart(body_run, case, 0.025, impulses=(
+        "rigidBody { impulse (0 0 0); angularImpulse (0 0 0); }\n"
+        "ball { impulse (0 1 0); angularImpulse (0 0 0); }"))
+    res = run(["hybridInterFoam"], case, check=False)
+    assert res.returncode != 0
+    assert "FOAM FATAL IO ERROR" in res.output
+    assert "bodyImpulse" in res.output
+    assert "'ball' is not a rigid body" in res.output
+
+
+def test_spray_on_the_walls_is_pressure_there(tmp_path):
+    from hybridcases.splash import make_splash
+
+    case = make_splash(tmp_path / "splash", speed=3.0, end_time=0.06)
+    shutil.copy(PROJECT / "etc" / "caseDicts" / "sphCloudProperties",
+                case / "constant" / "sphCloudProperties")
+    patches = ("leftWall", "rightWall", "lowerWall", "atmosphere")
+    control = FoamCase(case).control_dict
+    control["functions"] = {
+        f"impact_{p}": {
+            "type": "surfaceFieldValue",
+            "libs": ["libfieldFunctionObjects.so"],
+            "regionType": "patch", "name": p,
+            "operation": "areaIntegrate", "fields": ["pImpact"],
+            "writeFields": False, "log": False,
+        } for p in patches}
+    out = run(["hybridInterFoam"], case).output
+    force, dt = {}, None
+    for p in patches:
+        dat = case / "postProcessing" / f"impact_{p}" / "0" / \
+            "surfaceFieldValue.dat"
+        d = np.loadtxt(dat, comments="#", ndmin=2)
+        force[p] = d[:, 1]
+        dt = np.diff(np.concatenate([[0], d[:, 0]]))
+    impulse = {p: float((force[p] * dt).sum()) for p in patches}
+    hits = {p: int((force[p] > 0).sum()) for p in patches}
+    counts = [int(n) for n in re.findall(
+        r"^Cloud sphCloud: particles = (\d+)", out, flags=re.M)]
+    print("wall impulses [N s per m of depth x depth]:", impulse,
+          "steps with impacts:", hits, "particles max:", max(counts))
+    for p in patches:
+        assert np.all(force[p] >= 0), p
+    assert np.all(force["atmosphere"] == 0)
+    assert hits["leftWall"] + hits["rightWall"] + hits["lowerWall"] > 0
