@@ -14,8 +14,12 @@ round-off, tests/test_body_wall.py).  In the solver:
   file;
 - the walls get the cloud's field pImpact: on wall faces the impulses of
   the step over the face area and deltaT, zero elsewhere; a drop splash
-  whose spray reaches the tank's walls has such impacts, at least once
-  per time step's worth of particles, and never a negative one.
+  whose spray reaches the tank's walls has such impacts, and never a
+  negative one;
+- resolvedLiquid's floorAngle 180 makes every wall a floor: on the 2D
+  splash no particle stays above the settled level in the side walls'
+  band (52 do with the default 60 degrees), and an angle out of [0, 180]
+  is a FatalIOError naming the entry.
 """
 
 import re
@@ -178,3 +182,54 @@ def test_spray_on_the_walls_is_pressure_there(tmp_path):
         assert np.all(force[p] >= 0), p
     assert np.all(force["atmosphere"] == 0)
     assert hits["leftWall"] + hits["rightWall"] + hits["lowerWall"] > 0
+
+
+def splash_with_floor_angle(root, angle):
+    from hybridcases.splash import make_splash
+
+    case = make_splash(root / f"floor{angle}", speed=3.0, end_time=0.08)
+    props = case / "constant" / "sphCloudProperties"
+    shutil.copy(PROJECT / "etc" / "caseDicts" / "sphCloudProperties", props)
+    cloud = FoamFile(props)
+    cloud["subModels"]["resolvedLiquidCoeffs"]["floorAngle"] = angle
+    control = FoamCase(case).control_dict
+    control["writeInterval"] = 0.004
+    return case
+
+
+def particles_by_side_walls(case, time, dx=0.2 / 32,
+                            level=0.125 + np.pi * 0.02**2 / 0.2):
+    """Particles of a write time above the settled level within two cells
+    of a side wall (the wall cells and their point neighbours: the
+    absorption's wall band).  Those under it, in full cells, may find no
+    room to go back to."""
+    text = (case / time / "lagrangian" / "sphCloud" / "positions")
+    if not text.exists():
+        return 0
+    xy = [(float(x), float(y)) for x, y in re.findall(
+        r"^\((\S+) (\S+) \S+\) \d+$", text.read_text(), flags=re.M)]
+    return sum(1 for x, y in xy
+               if y > level and (x < 2 * dx or x > 0.2 - 2 * dx))
+
+
+@pytest.mark.parametrize("angle", [60, 180])
+def test_floor_angle_makes_side_walls_absorb(tmp_path, angle):
+    case = splash_with_floor_angle(tmp_path, angle)
+    control = FoamCase(case).control_dict
+    control["writeFormat"] = "ascii"
+    run(["hybridInterFoam"], case)
+    near = sum(particles_by_side_walls(case, t.name)
+               for t in case.iterdir() if re.fullmatch(r"0\.0[0-9]+", t.name))
+    print(f"floorAngle {angle}: particles by the side walls {near}")
+    if angle == 180:
+        assert near == 0
+    else:
+        assert near > 0
+
+
+def test_floor_angle_out_of_range_is_refused(tmp_path):
+    case = splash_with_floor_angle(tmp_path, 200)
+    res = run(["hybridInterFoam"], case, check=False)
+    assert res.returncode != 0
+    assert "FOAM FATAL IO ERROR" in res.output
+    assert "floorAngle" in res.output and "sphCloudProperties" in res.output

@@ -14,6 +14,7 @@ License
 #include "syncTools.H"
 #include "wallPolyPatch.H"
 #include "uniformDimensionedFields.H"
+#include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -32,7 +33,8 @@ Foam::liquidThickness::liquidThickness
     wallCells_(),
     wallLayers_(-1),
     floorCells_(),
-    floorLayers_(-1)
+    floorLayers_(-1),
+    floorAngle_(-1)
 {}
 
 
@@ -198,14 +200,26 @@ const Foam::boolList& Foam::liquidThickness::wallCells
 
 const Foam::boolList& Foam::liquidThickness::floorCells
 (
-    const label layers
+    const label layers,
+    const scalar floorAngle
 ) const
 {
-    if (!floorCells_.valid() || layers != floorLayers_)
+    if
+    (
+        !floorCells_.valid() || layers != floorLayers_
+     || floorAngle != floorAngle_
+    )
     {
-        // Within 60 degrees of gravity
-        floorCells_ = wallBand(gravityDirection(), 0.5, layers);
+        // Within floorAngle of gravity (every wall face at 180 degrees)
+        const scalar minCos =
+        (
+            floorAngle >= 180
+          ? -2
+          : Foam::cos(floorAngle*constant::mathematical::pi/180)
+        );
+        floorCells_ = wallBand(gravityDirection(), minCos, layers);
         floorLayers_ = layers;
+        floorAngle_ = floorAngle;
     }
     return *floorCells_;
 }

@@ -78,6 +78,7 @@ class liquidThickness
         //- Cells within floorLayers_ of a cell with a floor face
         mutable autoPtr<boolList> floorCells_;
         mutable label floorLayers_;
+        mutable scalar floorAngle_;
 
 
     // Private Member Functions
@@ -133,9 +134,14 @@ public:
 
         //- Per cell: is it within layers point-neighbour layers of a cell
         //  with a floor face: a face of a wall patch whose outward normal
-        //  lies within 60 degrees of gravity (g read from constant/g, the
-        //  registered g if there is one).  Made on first use, collective.
-        const boolList& floorCells(const label layers) const;
+        //  lies within floorAngle degrees of gravity (g read from
+        //  constant/g, the registered g if there is one; 180: every wall
+        //  face).  Made on first use, collective.
+        const boolList& floorCells
+        (
+            const label layers,
+            const scalar floorAngle = 60
+        ) const;
 };
 
 

@@ -39,6 +39,7 @@ Foam::absorptionModels::resolvedLiquid::resolvedLiquid
     airborneAlpha_(0.5),
     wallLayers_(1),
     wallAlphaAbsorb_(0),
+    floorAngle_(60),
     minAge_(0),
     returnMomentum_(true),
     thickness_(),
@@ -53,7 +54,8 @@ Foam::absorptionModels::resolvedLiquid::resolvedLiquid
     const wordList valid
     ({
         "alphaAbsorb", "alphaFull", "layers", "erosion", "wallLayers",
-        "wallAlphaAbsorb", "airborneAlpha", "minAge", "returnMomentum"
+        "wallAlphaAbsorb", "floorAngle", "airborneAlpha", "minAge",
+        "returnMomentum"
     });
     checkEntries(dict, valid);
 
@@ -110,6 +112,14 @@ Foam::absorptionModels::resolvedLiquid::resolvedLiquid
         FatalIOErrorInFunction(dict)
             << "Entry 'wallAlphaAbsorb' = " << wallAlphaAbsorb_
             << " must lie in [0, 1)" << exit(FatalIOError);
+    }
+
+    floorAngle_ = dict.getOrDefault<scalar>("floorAngle", floorAngle_);
+    if (!(floorAngle_ >= 0 && floorAngle_ <= 180))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'floorAngle' = " << floorAngle_
+            << " must lie in [0, 180] degrees" << exit(FatalIOError);
     }
 
     minAge_ = dict.getOrDefault<scalar>("minAge", minAge_);
@@ -192,7 +202,9 @@ Foam::label Foam::absorptionModels::resolvedLiquid::absorb
     const boolList noWall;
     const boolList& wall =
     (
-        wallLayers_ >= 0 ? thickness_->floorCells(wallLayers_) : noWall
+        wallLayers_ >= 0
+      ? thickness_->floorCells(wallLayers_, floorAngle_)
+      : noWall
     );
 
     const scalar tol = 1 - 1e-9;

@@ -34,7 +34,8 @@ Description
       included, above alphaAbsorb, deep liquid near) is absorbed when it
       is airborne or at least minAge old;
     - so is a particle on a floor: in a cell with a face on a wall patch
-      whose outward normal lies within 60 degrees of gravity, or within
+      whose outward normal lies within floorAngle (default 60) degrees of
+      gravity, or within
       wallLayers point-neighbour layers of one, whose cell holds at least
       wallAlphaAbsorb (default 0: any such cell).  Spray that lands on a
       floor becomes the grid's film there, which thinLiquid does not seed
@@ -45,7 +46,9 @@ Description
       walls do not absorb: particles slide or fall from them, and absorbing
       there put the crown that climbs a tank's walls back into the grid
       (bench/splashStudy ablation: the liquid above the level 0.065 ->
-      0.077 A).
+      0.077 A); floorAngle 180 makes every wall a floor (measured in
+      doc/splash-accuracy.md: better on the 3D ball's highest point and
+      reach over 0.15 s, worse on the 2D ball's highest point).
     Its volume goes back to alpha with deposit(), all such particles of
     the step together (own cell first, the excess to the face neighbours
     with room, across processor boundaries too), with its momentum if
@@ -71,6 +74,7 @@ Usage
             layers          3;
             wallLayers      1;      // the wall band, as thinLiquid's
             wallAlphaAbsorb 0;      // alpha in the wall band that absorbs
+            floorAngle      60;     // [deg] floors: normal within this of g
             airborneAlpha   0.5;
             minAge          0;      // [s]
             returnMomentum  true;
@@ -117,6 +121,10 @@ class resolvedLiquid
 
         //- Alpha above which a cell of the wall band takes particles back
         scalar wallAlphaAbsorb_;
+
+        //- Walls whose outward normal lies within this angle [deg] of
+        //  gravity are floors (180: every wall)
+        scalar floorAngle_;
 
         //- Age [s] from which a non-airborne particle may be absorbed
         scalar minAge_;
