@@ -19,7 +19,10 @@ round-off, tests/test_body_wall.py).  In the solver:
 - resolvedLiquid's floorAngle 180 makes every wall a floor: on the 2D
   splash no particle stays above the settled level in the side walls'
   band (52 do with the default 60 degrees), and an angle out of [0, 180]
-  is a FatalIOError naming the entry.
+  is a FatalIOError naming the entry;
+- with absorbOnImpact a particle that hits a wall goes back to the grid
+  in that step: on the 2D splash the side walls feel impacts in 17 steps
+  instead of 50, and a third of the impulse (no particle bounces on).
 """
 
 import re
@@ -148,13 +151,23 @@ def test_an_unknown_body_in_the_impulses_is_refused(body_run, tmp_path):
     assert "'ball' is not a rigid body" in res.output
 
 
-def test_spray_on_the_walls_is_pressure_there(tmp_path):
+PATCHES = ("leftWall", "rightWall", "lowerWall", "atmosphere")
+
+
+def splash_wall_impulses(root, stick=False):
+    """The 2D splash with the default cloud (absorbOnImpact as given) to
+    0.06 s: per patch the impacts' force every step (areaIntegrate of
+    pImpact), the step lengths and the log."""
     from hybridcases.splash import make_splash
 
-    case = make_splash(tmp_path / "splash", speed=3.0, end_time=0.06)
-    shutil.copy(PROJECT / "etc" / "caseDicts" / "sphCloudProperties",
-                case / "constant" / "sphCloudProperties")
-    patches = ("leftWall", "rightWall", "lowerWall", "atmosphere")
+    case = make_splash(root / f"splash{int(stick)}", speed=3.0,
+                       end_time=0.06)
+    props = case / "constant" / "sphCloudProperties"
+    shutil.copy(PROJECT / "etc" / "caseDicts" / "sphCloudProperties", props)
+    if stick:
+        cloud = FoamFile(props)
+        cloud["subModels"]["resolvedLiquidCoeffs"]["absorbOnImpact"] = True
+    patches = PATCHES
     control = FoamCase(case).control_dict
     control["functions"] = {
         f"impact_{p}": {
@@ -172,6 +185,12 @@ def test_spray_on_the_walls_is_pressure_there(tmp_path):
         d = np.loadtxt(dat, comments="#", ndmin=2)
         force[p] = d[:, 1]
         dt = np.diff(np.concatenate([[0], d[:, 0]]))
+    return force, dt, out
+
+
+def test_spray_on_the_walls_is_pressure_there(tmp_path):
+    force, dt, out = splash_wall_impulses(tmp_path)
+    patches = PATCHES
     impulse = {p: float((force[p] * dt).sum()) for p in patches}
     hits = {p: int((force[p] > 0).sum()) for p in patches}
     counts = [int(n) for n in re.findall(
@@ -212,6 +231,7 @@ def particles_by_side_walls(case, time, dx=0.2 / 32,
                if y > level and (x < 2 * dx or x > 0.2 - 2 * dx))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("angle", [60, 180])
 def test_floor_angle_makes_side_walls_absorb(tmp_path, angle):
     case = splash_with_floor_angle(tmp_path, angle)
@@ -233,3 +253,19 @@ def test_floor_angle_out_of_range_is_refused(tmp_path):
     assert res.returncode != 0
     assert "FOAM FATAL IO ERROR" in res.output
     assert "floorAngle" in res.output and "sphCloudProperties" in res.output
+
+
+@pytest.mark.slow
+def test_absorb_on_impact_puts_the_spray_that_hits_a_wall_back(tmp_path):
+    bounce, dt0, _ = splash_wall_impulses(tmp_path)
+    stick, dt1, out = splash_wall_impulses(tmp_path, stick=True)
+    sides = ("leftWall", "rightWall")
+    hits = [sum(int((f[p] > 0).sum()) for p in sides)
+            for f in (bounce, stick)]
+    total = [sum(float((f[p] * dt).sum()) for p in sides)
+             for f, dt in ((bounce, dt0), (stick, dt1))]
+    print(f"side-wall steps with impacts {hits}, impulse {total}")
+    # A particle that hits a wall goes back to the grid in that step: no
+    # particle bounces on and hits again
+    assert hits[1] < hits[0]
+    assert 0 < total[1] < total[0]

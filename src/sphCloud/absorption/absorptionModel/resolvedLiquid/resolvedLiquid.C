@@ -40,6 +40,7 @@ Foam::absorptionModels::resolvedLiquid::resolvedLiquid
     wallLayers_(1),
     wallAlphaAbsorb_(0),
     floorAngle_(60),
+    absorbOnImpact_(false),
     minAge_(0),
     returnMomentum_(true),
     thickness_(),
@@ -54,8 +55,8 @@ Foam::absorptionModels::resolvedLiquid::resolvedLiquid
     const wordList valid
     ({
         "alphaAbsorb", "alphaFull", "layers", "erosion", "wallLayers",
-        "wallAlphaAbsorb", "floorAngle", "airborneAlpha", "minAge",
-        "returnMomentum"
+        "wallAlphaAbsorb", "floorAngle", "absorbOnImpact", "airborneAlpha",
+        "minAge", "returnMomentum"
     });
     checkEntries(dict, valid);
 
@@ -121,6 +122,9 @@ Foam::absorptionModels::resolvedLiquid::resolvedLiquid
             << "Entry 'floorAngle' = " << floorAngle_
             << " must lie in [0, 180] degrees" << exit(FatalIOError);
     }
+
+    absorbOnImpact_ =
+        dict.getOrDefault<bool>("absorbOnImpact", absorbOnImpact_);
 
     minAge_ = dict.getOrDefault<scalar>("minAge", minAge_);
     if (!(minAge_ >= 0 && minAge_ < GREAT))
@@ -207,6 +211,26 @@ Foam::label Foam::absorptionModels::resolvedLiquid::absorb
       : noWall
     );
 
+    // Cells whose wall faces the particles hit in this step's move
+    boolList impact;
+    if (absorbOnImpact_)
+    {
+        impact.setSize(mesh_.nCells(), false);
+        const volScalarField& pImpact = cloud.impactPressure();
+        forAll(pImpact.boundaryField(), patchi)
+        {
+            const scalarField& pp = pImpact.boundaryField()[patchi];
+            const labelUList& cells = mesh_.boundary()[patchi].faceCells();
+            forAll(pp, i)
+            {
+                if (pp[i] > 0)
+                {
+                    impact[cells[i]] = true;
+                }
+            }
+        }
+    }
+
     const scalar tol = 1 - 1e-9;
 
     DynamicList<sphParcel*> going;
@@ -229,7 +253,8 @@ Foam::label Foam::absorptionModels::resolvedLiquid::absorb
         const bool inResolved =
             alphaEff[celli] > alphaAbsorb_ && resolved[celli];
         const bool inWallFilm =
-            wall.size() && wall[celli] && a >= wallAlphaAbsorb_;
+            (wall.size() && wall[celli] && a >= wallAlphaAbsorb_)
+         || (impact.size() && impact[celli]);
 
         if
         (

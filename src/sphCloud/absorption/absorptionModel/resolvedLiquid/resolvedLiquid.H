@@ -75,6 +75,7 @@ Usage
             wallLayers      1;      // the wall band, as thinLiquid's
             wallAlphaAbsorb 0;      // alpha in the wall band that absorbs
             floorAngle      60;     // [deg] floors: normal within this of g
+            absorbOnImpact  false;  // a cell whose wall was hit absorbs
             airborneAlpha   0.5;
             minAge          0;      // [s]
             returnMomentum  true;
@@ -125,6 +126,10 @@ class resolvedLiquid
         //- Walls whose outward normal lies within this angle [deg] of
         //  gravity are floors (180: every wall)
         scalar floorAngle_;
+
+        //- Particles in a cell whose wall faces the particles hit in the
+        //  step go back to the grid whatever its alpha (they stick)
+        bool absorbOnImpact_;
 
         //- Age [s] from which a non-airborne particle may be absorbed
         scalar minAge_;
