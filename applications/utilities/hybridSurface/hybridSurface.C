@@ -162,13 +162,39 @@ int main(int argc, char *argv[])
         DynamicList<point> positions;
         DynamicList<label> cells;
         scalarField volumes;
+        vectorField velocities;
+        surface.readParticles
+        (
+            positions, cells, volumes,
+            surface.writePly() ? &velocities : nullptr
+        );
 
-        surface.readParticles(positions, cells, volumes);
+        // The grid velocity for the PLY export (registered: update finds
+        // it)
+        autoPtr<volVectorField> U;
+        if (surface.writePly())
+        {
+            IOobject UIO
+            (
+                "U",
+                runTime.timeName(),
+                mesh,
+                IOobject::MUST_READ,
+                IOobject::NO_WRITE
+            );
+            if (!UIO.typeHeaderOk<volVectorField>(true))
+            {
+                FatalIOErrorInFunction(settings)
+                    << "Entry 'writePly': no volVectorField 'U' in time "
+                    << runTime.timeName() << exit(FatalIOError);
+            }
+            U.reset(new volVectorField(UIO, mesh));
+        }
         Info<< "    particles              : "
             << returnReduce(positions.size(), sumOp<label>())
             << " (cloud " << surface.cloudName() << ')' << nl;
 
-        surface.update(alpha, positions, cells, volumes);
+        surface.update(alpha, positions, cells, volumes, velocities);
         surface.report(Info);
 
         const fileName vtp = surface.write

@@ -19,6 +19,11 @@ License
 #include "OFstream.H"
 #include "mergePoints.H"
 #include "Pstream.H"
+#include "cpuTimeCxx.H"
+
+#include <cstdint>
+#include <cstring>
+#include <fstream>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -213,13 +218,16 @@ Foam::latticeIsoSurface::latticeIsoSurface
     const fineLattice& lattice,
     const scalarField& f,
     const scalar iso,
-    const scalarField* cellFraction
+    const scalarField* cellFraction,
+    const surfaceDecimation* decimation
 )
 :
     points_(),
     faces_(),
     faceNormals_(),
-    pointNormals_()
+    pointNormals_(),
+    nExtracted_(0),
+    decimationTime_(0)
 {
     const label r = lattice.refinement();
     const pointField& nodePoints = lattice.points();
@@ -332,7 +340,21 @@ Foam::latticeIsoSurface::latticeIsoSurface
     {
         gatherMerge(lattice.mesh().bounds().mag());
     }
+    nExtracted_ = faces_.size();
 
+    if (decimation && faces_.size())
+    {
+        cpuTimeCxx timer;
+        surfaceDecimation(*decimation).decimate(points_, faces_);
+        decimationTime_ = timer.cpuTimeIncrement();
+    }
+
+    calcNormals();
+}
+
+
+void Foam::latticeIsoSurface::calcNormals()
+{
     faceNormals_.setSize(faces_.size());
     pointNormals_.setSize(points_.size());
     pointNormals_ = Zero;
@@ -759,6 +781,88 @@ void Foam::latticeIsoSurface::writeVtu(const fileName& file) const
     vtu.write("Normals", pointNormals_);
     vtu.endPointData();
     vtu.close();
+}
+
+
+void Foam::latticeIsoSurface::writePly
+(
+    const fileName& file,
+    const instant& inst,
+    const vectorField* velocity
+) const
+{
+    const std::uint16_t one = 1;
+    char first;
+    std::memcpy(&first, &one, 1);
+    if (first != 1)
+    {
+        FatalErrorInFunction
+            << "Writing " << file << ": the PLY writer writes little-endian"
+            << " data and this machine is big-endian" << exit(FatalError);
+    }
+    if (velocity && velocity->size() != points_.size())
+    {
+        FatalErrorInFunction
+            << "Writing " << file << ": " << velocity->size()
+            << " velocities for " << points_.size() << " points"
+            << exit(FatalError);
+    }
+
+    std::ofstream os(file.c_str(), std::ios::binary);
+    os  << "ply\nformat binary_little_endian 1.0\n"
+        << "comment hybridInterFoam liquid surface, time "
+        << inst.name().c_str() << "\n"
+        << "element vertex " << points_.size() << "\n"
+        << "property float x\nproperty float y\nproperty float z\n"
+        << "property float nx\nproperty float ny\nproperty float nz\n";
+    if (velocity)
+    {
+        os  << "property float velocity_x\nproperty float velocity_y\n"
+            << "property float velocity_z\n";
+    }
+    os  << "element face " << faces_.size() << "\n"
+        << "property list uchar int vertex_indices\nend_header\n";
+
+    const label nPerPoint = velocity ? 9 : 6;
+    std::vector<float> vertexData(nPerPoint*points_.size());
+    forAll(points_, pointi)
+    {
+        float* v = &vertexData[nPerPoint*pointi];
+        for (direction d = 0; d < 3; ++d)
+        {
+            v[d] = float(points_[pointi][d]);
+            v[3 + d] = float(pointNormals_[pointi][d]);
+            if (velocity)
+            {
+                v[6 + d] = float((*velocity)[pointi][d]);
+            }
+        }
+    }
+    os.write
+    (
+        reinterpret_cast<const char*>(vertexData.data()),
+        std::streamsize(vertexData.size()*sizeof(float))
+    );
+
+    // Per face: the count 3, then three 32-bit indices
+    std::vector<char> faceData(faces_.size()*(1 + 3*sizeof(std::int32_t)));
+    char* c = faceData.data();
+    for (const triFace& f : faces_)
+    {
+        *c++ = 3;
+        for (const label pointi : f)
+        {
+            const std::int32_t i = std::int32_t(pointi);
+            std::memcpy(c, &i, sizeof(i));
+            c += sizeof(i);
+        }
+    }
+    os.write(faceData.data(), std::streamsize(faceData.size()));
+    if (!os.good())
+    {
+        FatalErrorInFunction
+            << "Could not write " << file << exit(FatalError);
+    }
 }
 
 

@@ -66,6 +66,7 @@ SourceFiles
 #define latticeIsoSurface_H
 
 #include "fineLattice.H"
+#include "surfaceDecimation.H"
 #include "triFaceList.H"
 #include "instant.H"
 
@@ -96,6 +97,12 @@ class latticeIsoSurface
         //- Unit point normals (area-weighted)
         vectorField pointNormals_;
 
+        //- Triangles extracted, before the decimation
+        label nExtracted_;
+
+        //- CPU seconds of the decimation
+        scalar decimationTime_;
+
 
     // Private Member Functions
 
@@ -114,6 +121,9 @@ class latticeIsoSurface
             tetCutter& cutter
         ) const;
 
+        //- The face and point normals of the triangles
+        void calcNormals();
+
 
 public:
 
@@ -121,13 +131,15 @@ public:
 
         //- Extract the iso-surface f = iso of a field on the lattice nodes.
         //  With the coarse cell fractions given, the surface is closed on
-        //  the domain boundary: capped where the liquid touches a wall
+        //  the domain boundary: capped where the liquid touches a wall.
+        //  With a decimation, the (merged) surface is decimated.
         latticeIsoSurface
         (
             const fineLattice& lattice,
             const scalarField& f,
             const scalar iso,
-            const scalarField* cellFraction = nullptr
+            const scalarField* cellFraction = nullptr,
+            const surfaceDecimation* decimation = nullptr
         );
 
 
@@ -153,6 +165,19 @@ public:
             return pointNormals_;
         }
 
+        //- Triangles extracted, before the decimation (the master's
+        //  merged count in a parallel run)
+        label nExtracted() const
+        {
+            return nExtracted_;
+        }
+
+        //- CPU seconds of the decimation
+        scalar decimationTime() const
+        {
+            return decimationTime_;
+        }
+
         //- Enclosed volume (divergence theorem)
         scalar volume() const;
 
@@ -171,6 +196,17 @@ public:
         //- Write the same triangles as VTK XML UnstructuredGrid (.vtu),
         //  which meshio (5.x, no PolyData reader) and ParaView read
         void writeVtu(const fileName& file) const;
+
+        //- Write as binary little-endian PLY: per vertex x y z, the normal
+        //  nx ny nz and, if given (one per point), the velocity
+        //  velocity_x velocity_y velocity_z (float); faces as
+        //  vertex_indices (uchar count, int indices)
+        void writePly
+        (
+            const fileName& file,
+            const instant& inst,
+            const vectorField* velocity = nullptr
+        ) const;
 };
 
 

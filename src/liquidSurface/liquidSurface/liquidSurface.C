@@ -12,6 +12,7 @@ License
 
 #include "liquidSurface.H"
 #include "latticeImage.H"
+#include "surfaceVelocity.H"
 #include "passiveParticleCloud.H"
 #include "IOField.H"
 #include "OFstream.H"
@@ -27,7 +28,8 @@ const Foam::wordList& Foam::liquidSurface::entries()
     static const wordList names
     ({
         "field", "refinement", "isoValue", "cloud", "kernelScale",
-        "matchVolume", "closeBoundary", "writeImage", "imageMaxPoints"
+        "matchVolume", "closeBoundary", "decimate", "decimateTolerance",
+        "minAngle", "writePly", "writeImage", "imageMaxPoints"
     });
     return names;
 }
@@ -49,6 +51,11 @@ Foam::liquidSurface::liquidSurface
     kernelScale_(dict.getOrDefault<scalar>("kernelScale", 2.5)),
     matchVolume_(dict.getOrDefault<bool>("matchVolume", true)),
     closeBoundary_(dict.getOrDefault<bool>("closeBoundary", true)),
+    decimate_(dict.getOrDefault<bool>("decimate", true)),
+    decimateTolerance_(dict.getOrDefault<scalar>("decimateTolerance", 0.02)),
+    minAngle_(dict.getOrDefault<scalar>("minAngle", 20)),
+    writePly_(dict.getOrDefault<bool>("writePly", false)),
+    surfaceVelocity_(),
     writeImage_(dict.getOrDefault<bool>("writeImage", false)),
     imageMaxPoints_(dict.getOrDefault<label>("imageMaxPoints", 10000000)),
     lattice_(),
@@ -77,6 +84,19 @@ Foam::liquidSurface::liquidSurface
             << "Entry 'imageMaxPoints' is " << imageMaxPoints_
             << ": it must be at least 1" << exit(FatalIOError);
     }
+    if (decimateTolerance_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'decimateTolerance' is " << decimateTolerance_
+            << ": it must not be negative" << exit(FatalIOError);
+    }
+    if (minAngle_ < 0 || minAngle_ > 60)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'minAngle' is " << minAngle_
+            << ": it must lie between 0 and 60 (degrees)"
+            << exit(FatalIOError);
+    }
     if (kernelScale_ <= 0)
     {
         FatalIOErrorInFunction(dict)
@@ -93,7 +113,8 @@ void Foam::liquidSurface::update
     const volScalarField& alpha,
     const UList<point>& particlePositions,
     const labelUList& particleCells,
-    const scalarField& particleVolumes
+    const scalarField& particleVolumes,
+    const UList<vector>& particleVelocities
 )
 {
     cpuTimeCxx timer;
@@ -129,6 +150,7 @@ void Foam::liquidSurface::update
     fraction_ = lattice_->fraction(alpha, matchVolume_);
     cellFraction_ = alpha.primitiveField();
     stepTimes_[3] = timer.cpuTimeIncrement();
+    const surfaceDecimation decimation(decimateTolerance_, minAngle_);
     surface_.reset
     (
         new latticeIsoSurface
@@ -136,10 +158,41 @@ void Foam::liquidSurface::update
             *lattice_,
             fraction_,
             isoValue_,
-            closeBoundary_ ? &alpha.primitiveField() : nullptr
+            closeBoundary_ ? &alpha.primitiveField() : nullptr,
+            decimate_ ? &decimation : nullptr
         )
     );
-    stepTimes_[4] = timer.cpuTimeIncrement();
+    stepTimes_[5] = surface_->decimationTime();
+    stepTimes_[4] = timer.cpuTimeIncrement() - stepTimes_[5];
+
+    surfaceVelocity_.clear();
+    if (writePly_)
+    {
+        const volVectorField* UPtr = mesh_.cfindObject<volVectorField>("U");
+        if (!UPtr)
+        {
+            FatalErrorInFunction
+                << "writePly: no volVectorField 'U' in the registry of the"
+                << " mesh (the surface's velocity)" << exit(FatalError);
+        }
+        if (particleVelocities.size() != particlePositions.size())
+        {
+            FatalErrorInFunction
+                << "writePly: " << particleVelocities.size()
+                << " particle velocities for " << particlePositions.size()
+                << " particles" << exit(FatalError);
+        }
+        const surfaceVelocity velocity
+        (
+            *UPtr,
+            particlePositions,
+            particleVelocities,
+            particleVolumes,
+            kernelScale_,
+            isoValue_
+        );
+        surfaceVelocity_ = velocity.at(surface_->points());
+    }
 }
 
 
@@ -167,7 +220,12 @@ void Foam::liquidSurface::report(Ostream& os) const
     os  << nl
         << "    grid conservation error: " << lat.conservationError() << nl
         << "    particle volume splat  : " << lat.particleVolume() << nl
-        << "    triangles              : " << surf.faces().size() << nl
+        << "    triangles              : " << surf.faces().size();
+    if (decimate_)
+    {
+        os  << " (" << surf.nExtracted() << " extracted)";
+    }
+    os  << nl
         << "    enclosed volume, area  : " << surf.volume() << ' '
         << surf.area() << endl;
 
@@ -229,7 +287,8 @@ void Foam::liquidSurface::readParticles
 (
     DynamicList<point>& positions,
     DynamicList<label>& cells,
-    scalarField& volumes
+    scalarField& volumes,
+    vectorField* velocities
 ) const
 {
     const fileName cloudDir =
@@ -266,6 +325,27 @@ void Foam::liquidSurface::readParticles
             << cloudDir << exit(FatalError);
     }
 
+    if (velocities)
+    {
+        IOobject UIO(particles.fieldIOobject("U", IOobject::MUST_READ));
+        if (!UIO.typeHeaderOk<IOField<vector>>(true))
+        {
+            FatalErrorInFunction
+                << "Cloud '" << cloudName_ << "' has no vector field 'U' in "
+                << cloudDir << " (writePly writes the particles' velocity)"
+                << exit(FatalError);
+        }
+        IOField<vector> U(UIO);
+        if (U.size() != particles.size())
+        {
+            FatalErrorInFunction
+                << "Cloud '" << cloudName_ << "' has " << particles.size()
+                << " positions but " << U.size() << " velocities in "
+                << cloudDir << exit(FatalError);
+        }
+        velocities->append(U);
+    }
+
     for (const passiveParticle& p : particles)
     {
         positions.append(p.position());
@@ -295,6 +375,17 @@ Foam::fileName Foam::liquidSurface::write
         surface().writeVtu(dir/t.name()/"hybridSurface.vtu");
         writeSeries(dir, "vtp");
         writeSeries(dir, "vtu");
+        if (writePly_)
+        {
+            const Time& runTime = mesh_.time();
+            const fileName plyDir =
+                runTime.globalPath()/"exports"/runTime.globalCaseName();
+            mkDir(plyDir);
+            surface().writePly
+            (
+                plyDir/"surface_" + t.name() + ".ply", t, &surfaceVelocity_
+            );
+        }
     }
     mkDir(dir/t.name());
 
@@ -348,6 +439,7 @@ Foam::fileName Foam::liquidSurface::write
         << ", splat " << stepTimes_[2]
         << ", combination " << stepTimes_[3]
         << ", iso-surface " << stepTimes_[4]
+        << ", decimation " << stepTimes_[5]
         << ", write " << writeTime_;
     if (Pstream::parRun())
     {

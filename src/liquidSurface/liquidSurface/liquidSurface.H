@@ -30,6 +30,10 @@ Usage
     kernelScale     2.5;
     matchVolume     true;
     closeBoundary   true;
+    decimate        true;
+    decimateTolerance 0.02;
+    minAngle        20;
+    writePly        false;
     writeImage      false;
     imageMaxPoints  10000000;
     \endverbatim
@@ -43,6 +47,10 @@ Usage
         kernelScale  | kernel spacing / particle spacing (> 0) | no | 2.5
         matchVolume  | 0.5 level encloses the liquid        | no  | true
         closeBoundary | capped where liquid meets walls     | no  | true
+        decimate     | fewer, better triangles (surfaceDecimation) | no | true
+        decimateTolerance | rms distance per local length   | no  | 0.02
+        minAngle     | smallest angle [deg] a collapse makes | no  | 20
+        writePly     | also exports/<case>/surface_<time>.ply | no | false
         writeImage   | also the lattice as ImageData (.vti) | no  | false
         imageMaxPoints | image size limit (points)          | no  | 1e7
     \endtable
@@ -96,6 +104,18 @@ class liquidSurface
         //- Cap the surface where the liquid touches the boundary
         bool closeBoundary_;
 
+        //- Decimate the surface (surfaceDecimation), and its settings
+        bool decimate_;
+        scalar decimateTolerance_;
+        scalar minAngle_;
+
+        //- Also write the surface with the velocity as PLY
+        bool writePly_;
+
+        //- The velocity at the surface points of the last update (with
+        //  writePly; on the master)
+        vectorField surfaceVelocity_;
+
         //- Also write the lattice resampled as ImageData (.vti)
         bool writeImage_;
 
@@ -117,7 +137,8 @@ class liquidSurface
         //- CPU seconds of the last update's steps: the lattice, step 1
         //  (interpolation), step 2 (splat), the combination with the
         //  volume matching, step 3 (iso-surface); and of the last write
-        FixedList<scalar, 5> stepTimes_;
+        //  and the decimation
+        FixedList<scalar, 6> stepTimes_;
         mutable scalar writeTime_;
 
 
@@ -161,14 +182,22 @@ public:
             return matchVolume_;
         }
 
+        bool writePly() const
+        {
+            return writePly_;
+        }
+
         //- Run the three steps for a volume fraction and particles
-        //  (cell -1: the particle is located here)
+        //  (cell -1: the particle is located here).  With writePly also
+        //  the velocity at the surface points, from the mesh's registered
+        //  U and the particle velocities (one per particle)
         void update
         (
             const volScalarField& alpha,
             const UList<point>& particlePositions,
             const labelUList& particleCells,
-            const scalarField& particleVolumes
+            const scalarField& particleVolumes,
+            const UList<vector>& particleVelocities = UList<vector>()
         );
 
         const fineLattice& lattice() const
@@ -193,12 +222,14 @@ public:
         //- Append the particles of the mesh's current time, read from
         //  <time>/lagrangian/<cloudName> (positions and the scalar field
         //  volume [m^3]); no cloud on disk: none.  FatalError if the cloud
-        //  has positions but no matching volume field.
+        //  has positions but no matching volume field.  With velocities
+        //  given, also the vector field U (FatalError if missing).
         void readParticles
         (
             DynamicList<point>& positions,
             DynamicList<label>& cells,
-            scalarField& volumes
+            scalarField& volumes,
+            vectorField* velocities = nullptr
         ) const;
 
         //- Write the surface of the last update to
@@ -207,7 +238,9 @@ public:
         //  hybridSurfaceLattice.vti; in a parallel run one piece per
         //  processor, hybridSurfaceLattice_<proc>.{vtu,vti}, gathered by
         //  hybridSurfaceLattice.vtm and hybridSurfaceLatticeImage.vtm),
-        //  and the series files of dir; returns the .vtp written
+        //  and the series files of dir; with writePly also
+        //  <case>/exports/<case name>/surface_<time>.ply; returns the .vtp
+        //  written
         fileName write
         (
             const fileName& dir,

@@ -93,6 +93,7 @@ int main(int argc, char *argv[])
     argList::addOption("kernelScale", "scalar", "kernel / particle spacing");
     argList::addOption("volumeTol", "scalar", "volume error (0.01)");
     argList::addOption("areaTol", "scalar", "area error (0.02)");
+    argList::addOption("decimate", "bool", "decimate the surface (true)");
     argList::addBoolOption("write", "write alpha.water and the particles");
     argList::addOption("surface", "file", "write the surface (.vtp)");
 
@@ -114,6 +115,7 @@ int main(int argc, char *argv[])
     dictionary dict;
     dict.add("refinement", r);
     dict.add("matchVolume", args.getOrDefault<bool>("matchVolume", true));
+    dict.add("decimate", args.getOrDefault<bool>("decimate", true));
     const scalar dp = h*args.getOrDefault<scalar>("particleSpacing", 1);
     if (args.found("kernelScale"))
     {

@@ -41,7 +41,8 @@ void Foam::functionObjects::hybridSurfaceFunctionObject::readParticles
 (
     DynamicList<point>& positions,
     DynamicList<label>& cells,
-    scalarField& volumes
+    scalarField& volumes,
+    vectorField* velocities
 ) const
 {
     const word& cloudName = surface_->cloudName();
@@ -56,7 +57,7 @@ void Foam::functionObjects::hybridSurfaceFunctionObject::readParticles
     const fileName cloudDir =
         time_.timePath()/cloud::prefix/cloudName;
 
-    surface_->readParticles(positions, cells, volumes);
+    surface_->readParticles(positions, cells, volumes, velocities);
 
     if (registered && registered->nParcels() != positions.size())
     {
@@ -149,14 +150,19 @@ bool Foam::functionObjects::hybridSurfaceFunctionObject::write()
     DynamicList<point> positions;
     DynamicList<label> cells;
     scalarField volumes;
-    readParticles(positions, cells, volumes);
+    vectorField velocities;
+    readParticles
+    (
+        positions, cells, volumes,
+        surface.writePly() ? &velocities : nullptr
+    );
 
     Log << type() << ' ' << name() << " write:" << nl
         << "    particles              : "
         << returnReduce(positions.size(), sumOp<label>())
         << " (cloud " << surface.cloudName() << ')' << nl;
 
-    surface.update(*alphaPtr, positions, cells, volumes);
+    surface.update(*alphaPtr, positions, cells, volumes, velocities);
     if (log)
     {
         surface.report(Info);

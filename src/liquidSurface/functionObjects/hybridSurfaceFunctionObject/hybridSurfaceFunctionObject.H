@@ -132,7 +132,8 @@ class hybridSurfaceFunctionObject
         (
             DynamicList<point>& positions,
             DynamicList<label>& cells,
-            scalarField& volumes
+            scalarField& volumes,
+            vectorField* velocities
         ) const;
 
         //- No copy construct

@@ -1,0 +1,222 @@
+/*---------------------------------------------------------------------------*\
+  hybridInterFoam: VOF grid + SPH particles, built on OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of hybridInterFoam.
+
+    hybridInterFoam is free software: you can redistribute it and/or modify
+    it under the terms of the GNU General Public License as published by
+    the Free Software Foundation, either version 3 of the License, or
+    (at your option) any later version.  See the file COPYING.
+
+Class
+    Foam::surfaceDecimation
+
+Description
+    Fewer and better triangles for a closed, oriented triangle surface:
+    edge collapses with volume-preserving vertex placement and edge flips
+    on flat stretches, keeping the surface closed and manifold.
+
+    Marching tetrahedra on the fine lattice (latticeIsoSurface) gives many
+    small triangles and many slivers: the cuts of a cube's 12 tetrahedra
+    lie close together.  This pass removes most of them:
+
+    - Edge collapse (pairs of points merged into one).  Each point carries
+      the error quadric of the planes of its original triangles (area
+      weighted, summed when points merge: Garland and Heckbert 1997).  The
+      new point minimises the quadric of the pair, slightly pulled to the
+      edge's midpoint (so flat and straight stretches have one answer),
+      subject to one linear constraint: the volume enclosed by the
+      triangles round the pair does not change (Lindstrom and Turk 1998),
+      so the enclosed volume stays as it was to round-off.  A collapse is
+      taken only when
+        - the rms distance of the new point from either point's planes
+          is at most tolerance times the local length (the longest edge
+          of the point's triangles and their neighbours in the original
+          surface, about a fine spacing);
+        - no edge round it is longer than 8 local lengths;
+        - no triangle round it turns by more than 60 degrees or folds;
+        - the smallest angle of its new triangles is at least minAngle,
+          or no smaller than the smallest angle of the triangles it
+          replaces (so slivers can only be removed, never made);
+        - the link condition holds (the two points share exactly the two
+          neighbours of their edge, and those keep at least 3 edges), so
+          the surface stays a closed manifold of the same topology.
+      Points on open edges (a surface that is not closed) do not move.
+    - Edge flip: where two triangles are coplanar (their diagonals' lines
+      closer than 1e-6 local lengths: the flip keeps the enclosed volume),
+      their common edge is flipped when that raises their smallest angle
+      (a Delaunay flip on flat stretches such as the wall caps), and not
+      when the other diagonal is already an edge.
+
+    Edges are visited shortest first, ordered by length and then by the
+    position of their midpoint, so the result does not depend on the
+    point numbering (a parallel run's merged surface decimates as the
+    serial one); passes repeat until nothing changes.  Then each triangle
+    left with an angle below minAngle gets one more chance within three
+    times the tolerance: its shortest edge collapsed, its longest flipped,
+    or a point of three triangles beside it merged into a neighbour.
+
+Usage
+    \verbatim
+    surfaceDecimation decimation(0.02, 20);
+    decimation.decimate(points, faces);
+    \endverbatim
+
+SourceFiles
+    surfaceDecimation.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef surfaceDecimation_H
+#define surfaceDecimation_H
+
+#include "pointField.H"
+#include "triFaceList.H"
+#include "symmTensor.H"
+#include "DynamicList.H"
+#include "bitSet.H"
+#include "labelPair.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class surfaceDecimation Declaration
+\*---------------------------------------------------------------------------*/
+
+class surfaceDecimation
+{
+    // Private Data
+
+        //- Largest rms distance from a point's planes, per local length
+        const scalar tolerance_;
+
+        //- Smallest angle [deg] a collapse may make
+        const scalar minAngle_;
+
+        //- Its cosine
+        const scalar cosMinAngle_;
+
+        //- Wider tolerance (factor) for removing the slivers left
+        const scalar sliverRelax_;
+
+        //- Longest edge a collapse makes, in local lengths
+        const scalar maxLength_;
+
+        //- Largest distance of the diagonals of a flip, in local lengths
+        const scalar flatness_;
+
+        //- Points (merged ones dead)
+        pointField points_;
+
+        //- Triangles (removed ones dead)
+        List<triFace> faces_;
+
+        //- Live triangles
+        bitSet liveFaces_;
+
+        //- Live points
+        bitSet livePoints_;
+
+        //- Points that do not move (on open edges)
+        bitSet locked_;
+
+        //- Triangles of every point
+        List<DynamicList<label>> pointFaces_;
+
+        //- Quadric of every point: sum of w n n, w d n, w d^2 and w
+        List<symmTensor> qA_;
+        vectorField qb_;
+        scalarField qc_;
+        scalarField qw_;
+
+        //- Local length of every point
+        scalarField length_;
+
+        //- Collapses and flips done
+        label nCollapses_;
+        label nFlips_;
+
+        //- Scratch: the triangles round a pair (triangle, its point of
+        //  the pair), the neighbours of a point
+        DynamicList<labelPair> star_;
+        DynamicList<label> nbr_;
+
+
+    // Private Member Functions
+
+        //- Set up the adjacency, quadrics and lengths
+        void initialise();
+
+        //- Quadric error of point i's quadric at x, per unit weight
+        scalar error(const label i, const point& x) const;
+
+        //- Try to collapse edge (a, b) into a's place, within relax times
+        //  the tolerance; true if done
+        bool collapse(const label a, const label b, const scalar relax);
+
+        //- Try to flip edge (a, b) within relax times the tolerance; true
+        //  if done
+        bool flip(const label a, const label b, const scalar relax);
+
+        //- Try to remove a triangle whose smallest angle is below
+        //  minAngle (within sliverRelax times the tolerance); true if done
+        bool removeSliver(const label facei);
+
+        //- The two live triangles on edge (a, b), false if not two
+        bool edgeFaces(const label a, const label b, label& f0, label& f1)
+            const;
+
+        //- Drop the dead triangles from point i's list
+        void prune(const label i);
+
+
+public:
+
+    // Constructors
+
+        //- Settings: the tolerance (rms distance per local length) and the
+        //  smallest angle [deg] of new triangles
+        surfaceDecimation(const scalar tolerance, const scalar minAngle);
+
+
+    // Member Functions
+
+        //- Decimate a closed, oriented surface in place
+        void decimate(pointField& points, triFaceList& faces);
+
+        label nCollapses() const
+        {
+            return nCollapses_;
+        }
+
+        label nFlips() const
+        {
+            return nFlips_;
+        }
+
+        //- Smallest angle [deg] of a triangle
+        static scalar minAngle(const point& a, const point& b, const point& c);
+
+        //- Cosine of the smallest angle of a triangle (1: no area)
+        static scalar cosMinAngle
+        (
+            const point& a,
+            const point& b,
+            const point& c
+        );
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
