@@ -482,7 +482,9 @@ def test_utility_parallel_equals_serial(surface_case):
     cut through its middle, x = 0.5): one surface per time, merged on the
     master from the two processors' pieces, closed and manifold (no crack,
     no doubled triangle where they meet), with the serial run's triangle
-    count, enclosed volume and area (1e-10)."""
+    count before the decimation; decimated, the serial run's triangle count
+    to 1 %, its enclosed volume (1e-8) and area (1e-4: the merged points
+    equal the serial ones to round-off only, which can tip a collapse)."""
     case = surface_case
     (case / "system/hybridSurfaceDict").write_text(
         FOAM_HEADER.format("hybridSurfaceDict") + "refinement 2;\n")
@@ -490,7 +492,7 @@ def test_utility_parallel_equals_serial(surface_case):
     run(["decomposePar", "-time", "0:1"], cwd=case)
     out = case / "postProcessing/hybridSurface"
 
-    run(["hybridSurface"], cwd=case, log="log.serial")
+    serial_log = run(["hybridSurface"], cwd=case, log="log.serial").output
     serial = {}
     for t in ("0", "0.5", "1"):
         mesh = meshio.read(out / t / "hybridSurface.vtu")
@@ -507,6 +509,9 @@ def test_utility_parallel_equals_serial(surface_case):
         r"particle copies +: (\d+)", log)]
     print("particle copies per time:", copies)
     assert copies and 0 < copies[1] < 1364
+    extracted = re.compile(r"triangles +: \d+ \((\d+) extracted\)")
+    assert extracted.findall(log) == extracted.findall(serial_log)
+    assert len(extracted.findall(log)) == 3
     for t in ("0", "0.5", "1"):
         mesh = meshio.read(out / t / "hybridSurface.vtu")
         triangles = mesh.cells_dict["triangle"]
@@ -516,9 +521,9 @@ def test_utility_parallel_equals_serial(surface_case):
               f" volume {volume:.12e} / {s_volume:.12e}, area {area:.12e} /"
               f" {s_area:.12e}")
         assert bad == 0
-        assert len(triangles) == n
-        assert volume == pytest.approx(s_volume, rel=1e-10)
-        assert area == pytest.approx(s_area, rel=1e-10)
+        assert len(triangles) == pytest.approx(n, rel=0.01)
+        assert volume == pytest.approx(s_volume, rel=1e-8)
+        assert area == pytest.approx(s_area, rel=1e-4)
     series = json.loads((out / "hybridSurface.vtp.series").read_text())
     assert [f["time"] for f in series["files"]] == [0, 0.5, 1]
 

@@ -184,12 +184,12 @@ void Foam::liquidSurface::update
         }
         const surfaceVelocity velocity
         (
+            alpha,
             *UPtr,
             particlePositions,
             particleVelocities,
             particleVolumes,
-            kernelScale_,
-            isoValue_
+            kernelScale_
         );
         surfaceVelocity_ = velocity.at(surface_->points());
     }

@@ -24,20 +24,20 @@ License
 
 Foam::surfaceVelocity::surfaceVelocity
 (
+    const volScalarField& alpha,
     const volVectorField& U,
     const UList<point>& positions,
     const UList<vector>& velocities,
     const scalarField& volumes,
-    const scalar kernelScale,
-    const scalar isoValue
+    const scalar kernelScale
 )
 :
+    alpha_(alpha),
     U_(U),
     positions_(positions),
     velocities_(velocities),
     volumes_(volumes),
-    spacings_(),
-    iso_(isoValue)
+    spacings_()
 {
     if (Pstream::parRun())
     {
@@ -79,9 +79,11 @@ Foam::surfaceVelocity::surfaceVelocity
 
 // * * * * * * * * * * * * * * * Private Functions * * * * * * * * * * * * * //
 
-Foam::tmp<Foam::vectorField> Foam::surfaceVelocity::gridVelocity
+void Foam::surfaceVelocity::gridValues
 (
-    const pointField& points
+    const pointField& points,
+    scalarField& alphaAt,
+    vectorField& UAt
 ) const
 {
     const fvMesh& mesh = U_.mesh();
@@ -92,11 +94,13 @@ Foam::tmp<Foam::vectorField> Foam::surfaceVelocity::gridVelocity
     }
 
     // Per point: 0 inside one of this processor's cells, else the
-    // distance to the nearest cell centre; and the interpolated velocity
+    // distance to the nearest cell centre; and the interpolated values
+    const interpolationCellPoint<scalar> interpAlpha(alpha_);
     const interpolationCellPoint<vector> interp(U_);
     const meshSearch search(mesh);
     scalarField distance(pts.size(), GREAT);
     vectorField value(pts.size(), Zero);
+    scalarField fraction(pts.size(), Zero);
     label seed = -1;
     forAll(pts, pointi)
     {
@@ -115,28 +119,36 @@ Foam::tmp<Foam::vectorField> Foam::surfaceVelocity::gridVelocity
         if (celli >= 0)
         {
             value[pointi] = interp.interpolate(p, celli);
+            fraction[pointi] = interpAlpha.interpolate(p, celli);
         }
     }
 
     if (!Pstream::parRun())
     {
-        return tmp<vectorField>::New(std::move(value));
+        alphaAt.transfer(fraction);
+        UAt.transfer(value);
+        return;
     }
 
     // The master takes each point's value from the processor that holds it
     // (the nearest cell over the processors if none does)
     List<scalarField> allDistances(Pstream::nProcs());
     List<vectorField> allValues(Pstream::nProcs());
+    List<scalarField> allFractions(Pstream::nProcs());
     allDistances[Pstream::myProcNo()].transfer(distance);
     allValues[Pstream::myProcNo()].transfer(value);
+    allFractions[Pstream::myProcNo()].transfer(fraction);
     Pstream::gatherList(allDistances);
     Pstream::gatherList(allValues);
+    Pstream::gatherList(allFractions);
+    alphaAt.clear();
+    UAt.clear();
     if (!Pstream::master())
     {
-        return tmp<vectorField>::New();
+        return;
     }
-    auto tresult = tmp<vectorField>::New(pts.size(), Zero);
-    vectorField& result = tresult.ref();
+    alphaAt.setSize(pts.size(), Zero);
+    UAt.setSize(pts.size(), Zero);
     forAll(pts, pointi)
     {
         scalar best = GREAT;
@@ -145,11 +157,11 @@ Foam::tmp<Foam::vectorField> Foam::surfaceVelocity::gridVelocity
             if (allDistances[proci][pointi] < best)
             {
                 best = allDistances[proci][pointi];
-                result[pointi] = allValues[proci][pointi];
+                UAt[pointi] = allValues[proci][pointi];
+                alphaAt[pointi] = allFractions[proci][pointi];
             }
         }
     }
-    return tresult;
 }
 
 
@@ -253,22 +265,25 @@ Foam::tmp<Foam::vectorField> Foam::surfaceVelocity::at
     const pointField& points
 ) const
 {
-    tmp<vectorField> tgrid = gridVelocity(points);
+    scalarField alpha;
+    auto tu = tmp<vectorField>::New();
+    vectorField& u = tu.ref();
+    gridValues(points, alpha, u);
     if (Pstream::parRun() && !Pstream::master())
     {
-        return tgrid;
+        return tu;
     }
-    vectorField& u = tgrid.ref();
 
     scalarField fraction;
     vectorField particleU;
     particleVelocity(points, fraction, particleU);
     forAll(u, pointi)
     {
-        const scalar beta = min(fraction[pointi]/iso_, scalar(1));
+        const scalar total = fraction[pointi] + max(alpha[pointi], 0);
+        const scalar beta = total > SMALL ? fraction[pointi]/total : 0;
         u[pointi] = beta*particleU[pointi] + (1 - beta)*u[pointi];
     }
-    return tgrid;
+    return tu;
 }
 
 

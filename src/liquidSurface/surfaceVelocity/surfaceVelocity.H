@@ -15,24 +15,24 @@ Class
 Description
     The liquid's velocity at points of the liquid surface: the particles'
     where the surface comes from particles, the grid's where it comes from
-    the grid, blended by the particles' share.
+    the grid, blended by the particles' share of the liquid there.
 
     At a point x:
     \verbatim
         phi_p(x) = sum_i V_i W(x - x_i; s_i)
         U_p(x)   = sum_i V_i W(x - x_i; s_i) U_i / phi_p(x)
-        beta     = min(1, phi_p(x)/isoValue)
+        beta     = phi_p(x)/(phi_p(x) + alpha(x))    (0 if both are 0)
         U(x)     = beta U_p(x) + (1 - beta) U_grid(x)
     \endverbatim
     with W the tensor quadratic B-spline of spacing s_i = kernelScale
     V_i^(1/3) (the kernel of fineLattice's splat, support 1.5 s_i; here
     without the lattice's normalisation, so phi_p is the particles' volume
-    fraction to within the kernel's sampling) and U_grid the cell-point
-    interpolation (interpolationCellPoint) of the grid's U in the cell
-    holding x, or in the nearest cell for points on or just outside the
-    boundary (the caps).  So where the particles alone reach the surface
-    level (phi_p >= isoValue) the velocity is theirs, and where there are
-    no particles it is the grid's.
+    fraction to within the kernel's sampling), and alpha and U_grid the
+    cell-point interpolations (interpolationCellPoint) of the grid's
+    volume fraction and U in the cell holding x, or in the nearest cell
+    for points on or just outside the boundary (the caps).  So where no
+    grid liquid is near the velocity is the particles', and where no
+    particle kernel reaches it is the grid's.
 
     Parallel runs: the points (the master's merged surface) are sent to
     every processor; each evaluates the grid velocity at the points in its
@@ -44,7 +44,7 @@ Usage
     \verbatim
     surfaceVelocity velocity
     (
-        U, positions, particleU, volumes, kernelScale, isoValue
+        alpha, U, positions, particleU, volumes, kernelScale
     );
     vectorField u(velocity.at(surface.points()));
     \endverbatim
@@ -73,7 +73,8 @@ class surfaceVelocity
 {
     // Private Data
 
-        //- The grid's velocity
+        //- The grid's volume fraction and velocity
+        const volScalarField& alpha_;
         const volVectorField& U_;
 
         //- The particles (on the master, all of them): positions,
@@ -83,15 +84,18 @@ class surfaceVelocity
         scalarField volumes_;
         scalarField spacings_;
 
-        //- Surface level
-        const scalar iso_;
 
 
     // Private Member Functions
 
-        //- The grid velocity at the points (every processor gets the
-        //  master's points; the result on the master)
-        tmp<vectorField> gridVelocity(const pointField& points) const;
+        //- The grid volume fraction and velocity at the points (every
+        //  processor gets the master's points; the result on the master)
+        void gridValues
+        (
+            const pointField& points,
+            scalarField& alpha,
+            vectorField& U
+        ) const;
 
         //- The particles' fraction and mean velocity at the points
         void particleVelocity
@@ -109,12 +113,12 @@ public:
         //- From the grid velocity and this processor's particles
         surfaceVelocity
         (
+            const volScalarField& alpha,
             const volVectorField& U,
             const UList<point>& positions,
             const UList<vector>& velocities,
             const scalarField& volumes,
-            const scalar kernelScale,
-            const scalar isoValue
+            const scalar kernelScale
         );
 
 
