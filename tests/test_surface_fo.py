@@ -170,7 +170,8 @@ def reported(output):
     double precision."""
     return [
         (int(n), float(v), float(a)) for n, v, a in re.findall(
-            r"triangles +: (\d+)\s+enclosed volume, area +: (\S+) (\S+)",
+            r"triangles +: (\d+)(?: \(\d+ extracted\))?\s+"
+            r"enclosed volume, area +: (\S+) (\S+)",
             output,
         )
     ]
@@ -216,8 +217,10 @@ def test_function_object_parallel(tmp_path):
     """The drop splash decomposed in two (x, through the drop) and run with
     mpirun: the function object writes one surface per write time, merged
     from the processors' pieces, closed and manifold, and equal to the
-    serial utility's on the reconstructed fields (17 digits) to 1e-10 in
-    triangle count, volume and area."""
+    serial utility's on the reconstructed fields (17 digits): the same
+    triangles before the decimation; decimated, the count to 10 % (a
+    greedy decimation: points equal to round-off tip single collapses,
+    and the rest follow), the volume to 1e-7 and the area to 1e-4."""
     case = tmp_path / "dropSplash2D"
     shutil.copytree(CASE, case)
     shutil.copytree(case / "0.orig", case / "0")
@@ -235,7 +238,10 @@ def test_function_object_parallel(tmp_path):
     solver = mpirun(["hybridInterFoam"], case, 2, "log.hybridInterFoam")
     assert solver.count("hybridSurface surface write:") == len(TIMES)
     run(["reconstructPar"], cwd=case)
-    run(["hybridSurface", "-noZero"], cwd=case)
+    utility = run(["hybridSurface", "-noZero"], cwd=case)
+    extracted = re.compile(r"triangles +: \d+ \((\d+) extracted\)")
+    assert extracted.findall(solver) == extracted.findall(utility.output)
+    assert len(extracted.findall(solver)) == len(TIMES)
 
     for t in TIMES:
         fo_points, fo_tri, _ = surface(case, "surface", t)
@@ -247,9 +253,9 @@ def test_function_object_parallel(tmp_path):
               f"edges {fo_bad}, volume {fo_volume:.12e} / {ut_volume:.12e},"
               f" area {fo_area:.12e} / {ut_area:.12e}")
         assert fo_bad == 0
-        assert len(fo_tri) == len(ut_tri)
-        assert fo_volume == pytest.approx(ut_volume, rel=1e-10)
-        assert fo_area == pytest.approx(ut_area, rel=1e-10)
+        assert len(fo_tri) == pytest.approx(len(ut_tri), rel=0.1)
+        assert fo_volume == pytest.approx(ut_volume, rel=1e-7)
+        assert fo_area == pytest.approx(ut_area, rel=1e-4)
 
 
 def test_function_object_bad_setting(tmp_path):

@@ -202,6 +202,11 @@ namespace Foam
             }
         }
 
+        label nFaces() const
+        {
+            return faces_.size();
+        }
+
         void transfer(pointField& pts, triFaceList& fcs)
         {
             pts.transfer(points_);
@@ -329,23 +334,30 @@ Foam::latticeIsoSurface::latticeIsoSurface
         cutter.march(tet);
     }
 
+    // The caps come after the iso-surface's own triangles
+    const label nMarched = cutter.nFaces();
     if (cellFraction)
     {
         closeBoundary(lattice, f, *cellFraction, cutter);
     }
 
     cutter.transfer(points_, faces_);
+    boolList capFaces(faces_.size(), false);
+    for (label facei = nMarched; facei < faces_.size(); ++facei)
+    {
+        capFaces[facei] = true;
+    }
 
     if (Pstream::parRun())
     {
-        gatherMerge(lattice.mesh().bounds().mag());
+        gatherMerge(lattice.mesh().bounds().mag(), capFaces);
     }
     nExtracted_ = faces_.size();
 
     if (decimation && faces_.size())
     {
         cpuTimeCxx timer;
-        surfaceDecimation(*decimation).decimate(points_, faces_);
+        surfaceDecimation(*decimation).decimate(points_, faces_, capFaces);
         decimationTime_ = timer.cpuTimeIncrement();
     }
 
@@ -372,22 +384,34 @@ void Foam::latticeIsoSurface::calcNormals()
 }
 
 
-void Foam::latticeIsoSurface::gatherMerge(const scalar length)
+void Foam::latticeIsoSurface::gatherMerge
+(
+    const scalar length,
+    boolList& capFaces
+)
 {
     const label nProcs = Pstream::nProcs();
     const label me = Pstream::myProcNo();
     List<pointField> allPoints(nProcs);
     List<triFaceList> allFaces(nProcs);
+    List<boolList> allCaps(nProcs);
     allPoints[me].transfer(points_);
     allFaces[me].transfer(faces_);
+    allCaps[me].transfer(capFaces);
     Pstream::gatherList(allPoints);
     Pstream::gatherList(allFaces);
+    Pstream::gatherList(allCaps);
 
     if (!Pstream::master())
     {
         points_.clear();
         faces_.clear();
         return;
+    }
+    boolList caps;
+    for (const boolList& procCaps : allCaps)
+    {
+        caps.append(procCaps);
     }
 
     label nPoints = 0;
@@ -429,15 +453,19 @@ void Foam::latticeIsoSurface::gatherMerge(const scalar length)
         points_[pointMap[pointi]] = pts[pointi];
     }
     DynamicList<triFace> kept(fcs.size());
-    for (triFace& f : fcs)
+    DynamicList<bool> keptCaps(fcs.size());
+    forAll(fcs, facei)
     {
+        triFace& f = fcs[facei];
         inplaceRenumber(pointMap, f);
         if (f[0] != f[1] && f[1] != f[2] && f[2] != f[0])
         {
             kept.append(f);
+            keptCaps.append(caps[facei]);
         }
     }
     faces_.transfer(kept);
+    capFaces.transfer(keptCaps);
 }
 
 

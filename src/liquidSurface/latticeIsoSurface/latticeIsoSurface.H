@@ -107,9 +107,9 @@ class latticeIsoSurface
     // Private Member Functions
 
         //- Parallel run: the processors' pieces on the master, merged into
-        //  one surface (points closer than 1e-13 length joined); empty on
-        //  the other processors
-        void gatherMerge(const scalar length);
+        //  one surface (points closer than 1e-13 length joined), with the
+        //  flags of the cap triangles; empty on the other processors
+        void gatherMerge(const scalar length, boolList& capFaces);
 
         //- Cap the surface on the boundary patches (not coupled ones)
         //  where the liquid meets them

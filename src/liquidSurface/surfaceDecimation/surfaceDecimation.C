@@ -309,15 +309,47 @@ bool Foam::surfaceDecimation::collapse
         }
     }
 
+    // The planes of the caps the pair lies on: the new point stays on
+    // them (at most three)
+    planes_.clear();
+    for (const label k : {a, b})
+    {
+        for (const vector4& pl : pointPlanes_[k])
+        {
+            bool found = false;
+            for (const vector4& q : planes_)
+            {
+                found = found || samePlane(pl, q);
+            }
+            if (!found)
+            {
+                planes_.append(pl);
+            }
+        }
+    }
+    if (planes_.size() > 3)
+    {
+        return false;
+    }
+
     const symmTensor A = qA_[a] + qA_[b];
     const scalar eps = 1e-3*(qw_[a] + qw_[b]);
-    const symmTensor Minv = inv(A + eps*I);
-    vector x = Minv & (qb_[a] + qb_[b] - (A & o));
-    const vector Ma = Minv & volumeNormal;
-    const scalar aMa = volumeNormal & Ma;
-    if (aMa > VSMALL)
+    vector x;
+    if
+    (
+        !minimise
+        (
+            A + eps*I, qb_[a] + qb_[b] - (A & o), o, volumeNormal, volume6,
+            true, x
+        )
+     && !minimise
+        (
+            A + eps*I, qb_[a] + qb_[b] - (A & o), o, volumeNormal, volume6,
+            false, x
+        )
+    )
     {
-        x += ((volume6 - (volumeNormal & x))/aMa)*Ma;
+        return false;
     }
     if (magSqr(x) > sqr(2*max(mag(pb - pa), length_[a])))
     {
@@ -427,6 +459,7 @@ bool Foam::surfaceDecimation::collapse
     qc_[a] += qc_[b];
     qw_[a] += qw_[b];
     length_[a] = length;
+    pointPlanes_[a] = planes_;
     livePoints_.unset(b);
     pointFaces_[b].clear();
     prune(a);
@@ -589,6 +622,121 @@ bool Foam::surfaceDecimation::removeSliver
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+bool Foam::surfaceDecimation::samePlane
+(
+    const vector4& p,
+    const vector4& q
+)
+{
+    return
+        sqr(p[0] - q[0]) + sqr(p[1] - q[1]) + sqr(p[2] - q[2]) < 1e-18
+     && mag(p[3] - q[3]) <= 1e-9*max(mag(p[3]), 1);
+}
+
+
+bool Foam::surfaceDecimation::minimise
+(
+    const symmTensor& M,
+    const vector& rhs,
+    const point& o,
+    const vector& volumeNormal,
+    const scalar volume6,
+    const bool keepVolume,
+    vector& x
+) const
+{
+    // The stationary point of x.M.x - 2 rhs.x on the constraints (the
+    // planes n.(o + x) = d, the volume volumeNormal.x = volume6): the
+    // saddle-point system [M C^T; C 0] [x; lambda] = [rhs; r] by Gaussian
+    // elimination with partial pivoting; false if it is singular
+    const label nc = planes_.size() + (keepVolume ? 1 : 0);
+    const label n = 3 + nc;
+    scalar m[7][8];
+    for (label i = 0; i < n; ++i)
+    {
+        for (label j = 0; j <= n; ++j)
+        {
+            m[i][j] = 0;
+        }
+    }
+    const tensor Mt(M);
+    for (label i = 0; i < 3; ++i)
+    {
+        for (label j = 0; j < 3; ++j)
+        {
+            m[i][j] = Mt(i, j);
+        }
+        m[i][n] = rhs[i];
+    }
+    scalar scale = mag(M.xx()) + mag(M.yy()) + mag(M.zz());
+    for (label k = 0; k < nc; ++k)
+    {
+        vector c;
+        scalar r;
+        if (k < planes_.size())
+        {
+            const vector4& pl = planes_[k];
+            c = vector(pl[0], pl[1], pl[2]);
+            r = pl[3] - (c & o);
+        }
+        else
+        {
+            c = volumeNormal;
+            r = volume6;
+        }
+        // Scaled to M's size, so the pivots compare
+        const scalar s = Foam::sqrt(scale)/max(mag(c), VSMALL);
+        for (label i = 0; i < 3; ++i)
+        {
+            m[3 + k][i] = s*c[i];
+            m[i][3 + k] = s*c[i];
+        }
+        m[3 + k][n] = s*r;
+    }
+    scale = max(scale, VSMALL);
+
+    for (label col = 0; col < n; ++col)
+    {
+        label pivot = col;
+        for (label i = col + 1; i < n; ++i)
+        {
+            if (mag(m[i][col]) > mag(m[pivot][col]))
+            {
+                pivot = i;
+            }
+        }
+        if (mag(m[pivot][col]) < 1e-10*scale)
+        {
+            return false;
+        }
+        for (label j = 0; j <= n; ++j)
+        {
+            std::swap(m[col][j], m[pivot][j]);
+        }
+        for (label i = col + 1; i < n; ++i)
+        {
+            const scalar f = m[i][col]/m[col][col];
+            for (label j = col; j <= n; ++j)
+            {
+                m[i][j] -= f*m[col][j];
+            }
+        }
+    }
+    scalar sol[7];
+    for (label i = n - 1; i >= 0; --i)
+    {
+        scalar sum = m[i][n];
+        for (label j = i + 1; j < n; ++j)
+        {
+            sum -= m[i][j]*sol[j];
+        }
+        sol[i] = sum/m[i][i];
+    }
+    x = vector(sol[0], sol[1], sol[2]);
+    return true;
+}
+
+
 Foam::scalar Foam::surfaceDecimation::cosMinAngle
 (
     const point& a,
@@ -634,7 +782,8 @@ Foam::scalar Foam::surfaceDecimation::minAngle
 void Foam::surfaceDecimation::decimate
 (
     pointField& points,
-    triFaceList& faces
+    triFaceList& faces,
+    const boolList& capFaces
 )
 {
     points_.transfer(points);
@@ -642,6 +791,41 @@ void Foam::surfaceDecimation::decimate
     nCollapses_ = 0;
     nFlips_ = 0;
     initialise();
+
+    // The planes of the caps at their points
+    pointPlanes_.setSize(points_.size());
+    for (DynamicList<vector4>& pp : pointPlanes_)
+    {
+        pp.clear();
+    }
+    forAll(capFaces, facei)
+    {
+        if (!capFaces[facei])
+        {
+            continue;
+        }
+        const triFace& f = faces_[facei];
+        vector n = f.areaNormal(points_);
+        const scalar magN = mag(n);
+        if (magN < VSMALL)
+        {
+            continue;
+        }
+        n /= magN;
+        const vector4 pl({n.x(), n.y(), n.z(), n & points_[f[0]]});
+        for (const label p : f)
+        {
+            bool found = false;
+            for (const vector4& q : pointPlanes_[p])
+            {
+                found = found || samePlane(pl, q);
+            }
+            if (!found)
+            {
+                pointPlanes_[p].append(pl);
+            }
+        }
+    }
 
     // Visit the edges at points whose surroundings changed (all at first)
     bitSet dirty(points_.size(), true);
@@ -823,6 +1007,7 @@ void Foam::surfaceDecimation::decimate
     qc_.clear();
     qw_.clear();
     length_.clear();
+    pointPlanes_.clear();
 }
 
 

@@ -42,7 +42,13 @@ Description
         - the link condition holds (the two points share exactly the two
           neighbours of their edge, and those keep at least 3 edges), so
           the surface stays a closed manifold of the same topology.
-      Points on open edges (a surface that is not closed) do not move.
+      Points on open edges (a surface that is not closed) do not move;
+      points of the caps (the flagged triangles, on the walls) stay on
+      their caps' planes (a constraint of the minimisation; a point on
+      more than three planes does not move), so the caps stay on the
+      walls.  Where the planes and the volume cannot both hold (a flat
+      stretch, whose volume does not change in its plane) the volume
+      constraint is dropped.
     - Edge flip: where two triangles are coplanar (their diagonals' lines
       closer than 1e-6 local lengths: the flip keeps the enclosed volume),
       their common edge is flipped when that raises their smallest angle
@@ -60,7 +66,7 @@ Description
 Usage
     \verbatim
     surfaceDecimation decimation(0.02, 20);
-    decimation.decimate(points, faces);
+    decimation.decimate(points, faces, capFaces);
     \endverbatim
 
 SourceFiles
@@ -77,6 +83,8 @@ SourceFiles
 #include "DynamicList.H"
 #include "bitSet.H"
 #include "labelPair.H"
+#include "boolList.H"
+#include "FixedList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -89,6 +97,14 @@ namespace Foam
 
 class surfaceDecimation
 {
+public:
+
+    //- A plane: unit normal and offset (n.x = d)
+    typedef FixedList<scalar, 4> vector4;
+
+
+private:
+
     // Private Data
 
         //- Largest rms distance from a point's planes, per local length
@@ -136,6 +152,9 @@ class surfaceDecimation
         //- Local length of every point
         scalarField length_;
 
+        //- The planes of the caps each point lies on
+        List<DynamicList<vector4>> pointPlanes_;
+
         //- Collapses and flips done
         label nCollapses_;
         label nFlips_;
@@ -145,6 +164,9 @@ class surfaceDecimation
         DynamicList<labelPair> star_;
         DynamicList<label> nbr_;
 
+        //- Scratch: the planes of a pair
+        DynamicList<vector4> planes_;
+
 
     // Private Member Functions
 
@@ -153,6 +175,23 @@ class surfaceDecimation
 
         //- Quadric error of point i's quadric at x, per unit weight
         scalar error(const label i, const point& x) const;
+
+        //- The minimum x (relative to o) of x.M.x - 2 rhs.x on the planes
+        //  of planes_ and, with keepVolume, volumeNormal.x = volume6;
+        //  false if the constraints are singular
+        bool minimise
+        (
+            const symmTensor& M,
+            const vector& rhs,
+            const point& o,
+            const vector& volumeNormal,
+            const scalar volume6,
+            const bool keepVolume,
+            vector& x
+        ) const;
+
+        //- The same plane (to round-off)
+        static bool samePlane(const vector4& p, const vector4& q);
 
         //- Try to collapse edge (a, b) into a's place, within relax times
         //  the tolerance; true if done
@@ -185,8 +224,14 @@ public:
 
     // Member Functions
 
-        //- Decimate a closed, oriented surface in place
-        void decimate(pointField& points, triFaceList& faces);
+        //- Decimate a closed, oriented surface in place; the points of the
+        //  cap triangles (flagged) stay on their caps' planes
+        void decimate
+        (
+            pointField& points,
+            triFaceList& faces,
+            const boolList& capFaces
+        );
 
         label nCollapses() const
         {
