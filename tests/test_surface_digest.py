@@ -7,7 +7,9 @@ at time 1), the same decomposed in two (processor faces through the
 sphere: the kernels and the volume matching across them), and the
 polyDualMesh box of test_surface_meshes (non-hex cells).  The digests in
 surface_digests.json were recorded before fineLattice.C was split into
-its files; a change of the code that is meant to leave the results alone
+its files, and the surface files' again when the decimation came (issue
+13: the triangles changed on purpose; the lattice files kept their
+digests); a change of the code that is meant to leave the results alone
 must leave them equal.  They hold for the toolchain they were recorded
 with (the compiler line in the file; another compiler or other flags may
 round differently, and the test is skipped).  After a change meant to
