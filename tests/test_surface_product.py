@@ -115,7 +115,7 @@ def test_ply_export_with_velocity(ply_case):
                           vtu.cells_dict["triangle"])
     normals = np.stack([ply.point_data[f"n{c}"] for c in "xyz"], axis=1)
     assert np.allclose(normals, vtu.point_data["Normals"])
-    u = np.stack([ply.point_data[f"velocity_{c}"] for c in "xyz"], axis=1)
+    u = np.stack([ply.point_data[f"v{c}"] for c in "xyz"], axis=1)
 
     height = (ply.points[:, 2] - CENTRE[2]) / RADIUS
     grid = height < -0.6

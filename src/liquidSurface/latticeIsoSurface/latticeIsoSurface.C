@@ -845,8 +845,7 @@ void Foam::latticeIsoSurface::writePly
         << "property float nx\nproperty float ny\nproperty float nz\n";
     if (velocity)
     {
-        os  << "property float velocity_x\nproperty float velocity_y\n"
-            << "property float velocity_z\n";
+        os  << "property float vx\nproperty float vy\nproperty float vz\n";
     }
     os  << "element face " << faces_.size() << "\n"
         << "property list uchar int vertex_indices\nend_header\n";

@@ -198,8 +198,8 @@ public:
         void writeVtu(const fileName& file) const;
 
         //- Write as binary little-endian PLY: per vertex x y z, the normal
-        //  nx ny nz and, if given (one per point), the velocity
-        //  velocity_x velocity_y velocity_z (float); faces as
+        //  nx ny nz and, if given (one per point), the velocity vx vy vz
+        //  (float; the names of the particle exports); faces as
         //  vertex_indices (uchar count, int indices)
         void writePly
         (

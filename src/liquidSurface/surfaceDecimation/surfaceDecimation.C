@@ -768,17 +768,6 @@ Foam::scalar Foam::surfaceDecimation::cosMinAngle
 }
 
 
-Foam::scalar Foam::surfaceDecimation::minAngle
-(
-    const point& a,
-    const point& b,
-    const point& c
-)
-{
-    return radToDeg(Foam::acos(min(cosMinAngle(a, b, c), scalar(1))));
-}
-
-
 void Foam::surfaceDecimation::decimate
 (
     pointField& points,

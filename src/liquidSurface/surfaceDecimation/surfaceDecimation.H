@@ -44,8 +44,8 @@ Description
           the surface stays a closed manifold of the same topology.
       Points on open edges (a surface that is not closed) do not move;
       points of the caps (the flagged triangles, on the walls) stay on
-      their caps' planes (a constraint of the minimisation; a point on
-      more than three planes does not move), so the caps stay on the
+      their caps' planes (a constraint of the minimisation; a pair on
+      more than three planes is not collapsed), so the caps stay on the
       walls.  Where the planes and the volume cannot both hold (a flat
       stretch, whose volume does not change in its plane) the volume
       constraint is dropped.
@@ -56,12 +56,14 @@ Description
       when the other diagonal is already an edge.
 
     Edges are visited shortest first, ordered by length and then by the
-    position of their midpoint, so the result does not depend on the
-    point numbering (a parallel run's merged surface decimates as the
-    serial one); passes repeat until nothing changes.  Then each triangle
-    left with an angle below minAngle gets one more chance within three
-    times the tolerance: its shortest edge collapsed, its longest flipped,
-    or a point of three triangles beside it merged into a neighbour.
+    position of their midpoint (in single precision), so the result does
+    not depend on the point numbering (a parallel run's merged surface
+    decimates as the serial one, but for collapses that round-off in the
+    merged points tips); passes repeat until nothing changes.  Then each
+    triangle left with an angle below minAngle gets one more chance within
+    three times the tolerance: its shortest edge collapsed, its longest
+    flipped, or a point of three triangles beside it merged into a
+    neighbour.
 
 Usage
     \verbatim
@@ -242,9 +244,6 @@ public:
         {
             return nFlips_;
         }
-
-        //- Smallest angle [deg] of a triangle
-        static scalar minAngle(const point& a, const point& b, const point& c);
 
         //- Cosine of the smallest angle of a triangle (1: no area)
         static scalar cosMinAngle
