@@ -19,6 +19,11 @@ License
 #include "OFstream.H"
 #include "mergePoints.H"
 #include "Pstream.H"
+#include "cpuTimeCxx.H"
+
+#include <cstdint>
+#include <cstring>
+#include <fstream>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -197,6 +202,11 @@ namespace Foam
             }
         }
 
+        label nFaces() const
+        {
+            return faces_.size();
+        }
+
         void transfer(pointField& pts, triFaceList& fcs)
         {
             pts.transfer(points_);
@@ -213,13 +223,16 @@ Foam::latticeIsoSurface::latticeIsoSurface
     const fineLattice& lattice,
     const scalarField& f,
     const scalar iso,
-    const scalarField* cellFraction
+    const scalarField* cellFraction,
+    const surfaceDecimation* decimation
 )
 :
     points_(),
     faces_(),
     faceNormals_(),
-    pointNormals_()
+    pointNormals_(),
+    nExtracted_(0),
+    decimationTime_(0)
 {
     const label r = lattice.refinement();
     const pointField& nodePoints = lattice.points();
@@ -321,18 +334,39 @@ Foam::latticeIsoSurface::latticeIsoSurface
         cutter.march(tet);
     }
 
+    // The caps come after the iso-surface's own triangles
+    const label nMarched = cutter.nFaces();
     if (cellFraction)
     {
         closeBoundary(lattice, f, *cellFraction, cutter);
     }
 
     cutter.transfer(points_, faces_);
+    boolList capFaces(faces_.size(), false);
+    for (label facei = nMarched; facei < faces_.size(); ++facei)
+    {
+        capFaces[facei] = true;
+    }
 
     if (Pstream::parRun())
     {
-        gatherMerge(lattice.mesh().bounds().mag());
+        gatherMerge(lattice.mesh().bounds().mag(), capFaces);
+    }
+    nExtracted_ = faces_.size();
+
+    if (decimation && faces_.size())
+    {
+        cpuTimeCxx timer;
+        surfaceDecimation(*decimation).decimate(points_, faces_, capFaces);
+        decimationTime_ = timer.cpuTimeIncrement();
     }
 
+    calcNormals();
+}
+
+
+void Foam::latticeIsoSurface::calcNormals()
+{
     faceNormals_.setSize(faces_.size());
     pointNormals_.setSize(points_.size());
     pointNormals_ = Zero;
@@ -350,22 +384,34 @@ Foam::latticeIsoSurface::latticeIsoSurface
 }
 
 
-void Foam::latticeIsoSurface::gatherMerge(const scalar length)
+void Foam::latticeIsoSurface::gatherMerge
+(
+    const scalar length,
+    boolList& capFaces
+)
 {
     const label nProcs = Pstream::nProcs();
     const label me = Pstream::myProcNo();
     List<pointField> allPoints(nProcs);
     List<triFaceList> allFaces(nProcs);
+    List<boolList> allCaps(nProcs);
     allPoints[me].transfer(points_);
     allFaces[me].transfer(faces_);
+    allCaps[me].transfer(capFaces);
     Pstream::gatherList(allPoints);
     Pstream::gatherList(allFaces);
+    Pstream::gatherList(allCaps);
 
     if (!Pstream::master())
     {
         points_.clear();
         faces_.clear();
         return;
+    }
+    boolList caps;
+    for (const boolList& procCaps : allCaps)
+    {
+        caps.append(procCaps);
     }
 
     label nPoints = 0;
@@ -407,15 +453,19 @@ void Foam::latticeIsoSurface::gatherMerge(const scalar length)
         points_[pointMap[pointi]] = pts[pointi];
     }
     DynamicList<triFace> kept(fcs.size());
-    for (triFace& f : fcs)
+    DynamicList<bool> keptCaps(fcs.size());
+    forAll(fcs, facei)
     {
+        triFace& f = fcs[facei];
         inplaceRenumber(pointMap, f);
         if (f[0] != f[1] && f[1] != f[2] && f[2] != f[0])
         {
             kept.append(f);
+            keptCaps.append(caps[facei]);
         }
     }
     faces_.transfer(kept);
+    capFaces.transfer(keptCaps);
 }
 
 
@@ -759,6 +809,87 @@ void Foam::latticeIsoSurface::writeVtu(const fileName& file) const
     vtu.write("Normals", pointNormals_);
     vtu.endPointData();
     vtu.close();
+}
+
+
+void Foam::latticeIsoSurface::writePly
+(
+    const fileName& file,
+    const instant& inst,
+    const vectorField* velocity
+) const
+{
+    const std::uint16_t one = 1;
+    char first;
+    std::memcpy(&first, &one, 1);
+    if (first != 1)
+    {
+        FatalErrorInFunction
+            << "Writing " << file << ": the PLY writer writes little-endian"
+            << " data and this machine is big-endian" << exit(FatalError);
+    }
+    if (velocity && velocity->size() != points_.size())
+    {
+        FatalErrorInFunction
+            << "Writing " << file << ": " << velocity->size()
+            << " velocities for " << points_.size() << " points"
+            << exit(FatalError);
+    }
+
+    std::ofstream os(file.c_str(), std::ios::binary);
+    os  << "ply\nformat binary_little_endian 1.0\n"
+        << "comment hybridInterFoam liquid surface, time "
+        << inst.name().c_str() << "\n"
+        << "element vertex " << points_.size() << "\n"
+        << "property float x\nproperty float y\nproperty float z\n"
+        << "property float nx\nproperty float ny\nproperty float nz\n";
+    if (velocity)
+    {
+        os  << "property float vx\nproperty float vy\nproperty float vz\n";
+    }
+    os  << "element face " << faces_.size() << "\n"
+        << "property list uchar int vertex_indices\nend_header\n";
+
+    const label nPerPoint = velocity ? 9 : 6;
+    std::vector<float> vertexData(nPerPoint*points_.size());
+    forAll(points_, pointi)
+    {
+        float* v = &vertexData[nPerPoint*pointi];
+        for (direction d = 0; d < 3; ++d)
+        {
+            v[d] = float(points_[pointi][d]);
+            v[3 + d] = float(pointNormals_[pointi][d]);
+            if (velocity)
+            {
+                v[6 + d] = float((*velocity)[pointi][d]);
+            }
+        }
+    }
+    os.write
+    (
+        reinterpret_cast<const char*>(vertexData.data()),
+        std::streamsize(vertexData.size()*sizeof(float))
+    );
+
+    // Per face: the count 3, then three 32-bit indices
+    std::vector<char> faceData(faces_.size()*(1 + 3*sizeof(std::int32_t)));
+    char* c = faceData.data();
+    for (const triFace& f : faces_)
+    {
+        *c++ = 3;
+        for (const label pointi : f)
+        {
+            const std::int32_t i = std::int32_t(pointi);
+            std::memcpy(c, &i, sizeof(i));
+            c += sizeof(i);
+        }
+    }
+    os.write(faceData.data(), std::streamsize(faceData.size()));
+    if (!os.good())
+    {
+        FatalErrorInFunction
+            << "Could not write " << file << exit(FatalError);
+    }
 }
 
 
