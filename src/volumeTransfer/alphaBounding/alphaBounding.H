@@ -36,9 +36,16 @@ Description
     cells outside [0, 1]; a few passes settle what a first pass leaves in
     neighbours that were themselves out of bounds.  Face neighbours across
     processor boundaries take part like the others: their alpha and volume
-    come through the processor patches (syncTools) at the start of each
-    pass, and what a cell moves through a processor face is applied on the
-    other side at the end of the pass.
+    come through the processor patches (processorFaces, syncTools) at the
+    start of each pass, and what a cell moves through a processor face is
+    applied on the other side at the end of the pass.
+
+    Unlike roomSpill (the absorbed particles' volume, in rounds that do not
+    depend on the order of the cells), a repair changes its neighbours at
+    once, in ascending cell order (a Gauss-Seidel pass), and those across
+    processor faces from their values at the start of the pass: a
+    decomposed run is as conservative and bounded as a serial one, but
+    visits the cells in another order.
 
     hybridInterFoam applies it after the alpha equation when a particle
     cloud is active (solution { boundAlpha true; } in sphCloudProperties,
@@ -59,6 +66,7 @@ SourceFiles
 #define alphaBounding_H
 
 #include "volFields.H"
+#include "processorFaces.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -82,21 +90,12 @@ class alphaBounding
         //- Departures from [0, 1] up to this are left alone (round-off)
         const scalar tolerance_;
 
-        //- Each cell's processor faces and the volumes of the cells across
-        //  them (processorNeighbours, made at construction)
-        labelListList procFaces_;
-        scalarField nbrV_;
+        //- The processor faces: each cell's, and the volumes of the cells
+        //  across them
+        const processorFaces procFaces_;
 
 
     // Private Member Functions
-
-        //- Each cell's boundary faces on processor patches (indices from
-        //  the first boundary face), and the volumes of the cells across
-        void processorNeighbours
-        (
-            labelListList& cellFaces,
-            scalarField& nbrV
-        ) const;
 
         //- Fill cell celli from its neighbours up to 0, those across the
         //  processor faces procFaces among them (alpha nbrAlpha, volume

@@ -13,49 +13,12 @@ License
 #include "alphaBounding.H"
 #include "fvMesh.H"
 #include "PstreamReduceOps.H"
-#include "processorPolyPatch.H"
-#include "processorCyclicPolyPatch.H"
-#include "syncTools.H"
 
 #include <functional>
 #include <queue>
 #include <vector>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-void Foam::alphaBounding::processorNeighbours
-(
-    labelListList& cellFaces,
-    scalarField& nbrV
-) const
-{
-    const label nInternal = mesh_.nInternalFaces();
-
-    cellFaces.setSize(mesh_.nCells());
-    for (labelList& faces : cellFaces)
-    {
-        faces.clear();
-    }
-
-    for (const polyPatch& pp : mesh_.boundaryMesh())
-    {
-        if
-        (
-            isA<processorPolyPatch>(pp)
-         && !isA<processorCyclicPolyPatch>(pp)
-        )
-        {
-            forAll(pp, i)
-            {
-                const label bf = pp.start() + i - nInternal;
-                cellFaces[mesh_.faceOwner()[pp.start() + i]].append(bf);
-            }
-        }
-    }
-
-    syncTools::swapBoundaryCellList(mesh_, mesh_.V().field(), nbrV);
-}
-
 
 bool Foam::alphaBounding::fillFromNeighbours
 (
@@ -211,11 +174,8 @@ Foam::alphaBounding::alphaBounding
     mesh_(mesh),
     nPasses_(nPasses),
     tolerance_(tolerance),
-    procFaces_(),
-    nbrV_()
-{
-    processorNeighbours(procFaces_, nbrV_);
-}
+    procFaces_(mesh)
+{}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -256,8 +216,8 @@ Foam::label Foam::alphaBounding::correct(volScalarField& alpha) const
     }
 
     // Neighbours across processor faces (none in serial)
-    const labelListList& procFaces = procFaces_;
-    const scalarField& nbrV = nbrV_;
+    const labelListList& procFaces = procFaces_.cellFaces();
+    const scalarField& nbrV = procFaces_.nbrVolume();
 
     const label nInternal = mesh_.nInternalFaces();
     const labelUList& owner = mesh_.faceOwner();
@@ -288,7 +248,7 @@ Foam::label Foam::alphaBounding::correct(volScalarField& alpha) const
         scalarField sent;
         if (Pstream::parRun())
         {
-            syncTools::swapBoundaryCellList(mesh_, a, nbrAlpha);
+            procFaces_.neighbourValues(a, nbrAlpha);
             sent.setSize(nbrAlpha.size(), Zero);
         }
 
@@ -347,7 +307,7 @@ Foam::label Foam::alphaBounding::correct(volScalarField& alpha) const
         // here (sent > 0: given to the other side)
         if (Pstream::parRun())
         {
-            syncTools::swapBoundaryFaceList(mesh_, sent);
+            procFaces_.exchange(sent);
             forAll(procFaces, celli)
             {
                 for (const label bf : procFaces[celli])
