@@ -46,6 +46,7 @@ Usage
 #include "unitChecks.H"
 #include "sphCloud.H"
 #include "absorptionModel.H"
+#include "alphaTransfer.H"
 #include "alphaThreshold.H"
 
 using namespace Foam;
@@ -101,6 +102,25 @@ label countAirborne(const sphCloud& cloud)
         n += p.airborne();
     }
     return returnReduce(n, sumOp<label>());
+}
+
+
+//- Absorb, and apply the volume that comes back to alpha as sphCoupling
+//  does (absorb() itself leaves alpha as it is)
+label absorbAndApply
+(
+    absorptionModel& model,
+    sphCloud& cloud,
+    volScalarField& alpha,
+    const scalar dt,
+    scalarField& dV,
+    vectorField& dM
+)
+{
+    const label n = model.absorb(cloud, alpha, dt, dV, dM);
+    alphaTransfer::add(alpha, dV);
+    alpha.correctBoundaryConditions();
+    return n;
 }
 
 } // End anonymous namespace
@@ -167,7 +187,7 @@ int main(int argc, char *argv[])
         }
         const label n0 = cloud.size();
 
-        const label nInAir = model->absorb(cloud, alpha, dt, dV, dM);
+        const label nInAir = absorbAndApply(model(), cloud, alpha, dt, dV, dM);
         const label nAirborne = countAirborne(cloud);
 
         cloud.moveParticles(0.02);
@@ -185,7 +205,7 @@ int main(int argc, char *argv[])
         const vector P = momentum(cloud);
         const scalarField alphaOld(alpha.primitiveField());
 
-        const label nLanded = model->absorb(cloud, alpha, dt, dV, dM);
+        const label nLanded = absorbAndApply(model(), cloud, alpha, dt, dV, dM);
 
         const scalar aV1 = alphaVolume(alpha);
         scalar cellErr = 0;
@@ -249,9 +269,9 @@ int main(int argc, char *argv[])
         }
         const label n0 = cloud.size();
 
-        label nFresh = model->absorb(cloud, alpha, dt, dV, dM);
+        label nFresh = absorbAndApply(model(), cloud, alpha, dt, dV, dM);
         cloud.moveParticles(dt);
-        nFresh += model->absorb(cloud, alpha, dt, dV, dM);
+        nFresh += absorbAndApply(model(), cloud, alpha, dt, dV, dM);
 
         scalar maxAge = 0;
         scalar maxLiqTErr = 0;
@@ -265,7 +285,7 @@ int main(int argc, char *argv[])
         cloud.moveParticles(dt);
         const scalar aV0 = alphaVolume(alpha);
         const scalar vP = cloud.totalVolume();
-        const label nOld = model->absorb(cloud, alpha, dt, dV, dM);
+        const label nOld = absorbAndApply(model(), cloud, alpha, dt, dV, dM);
         const scalar consErr = mag(alphaVolume(alpha) - aV0 - vP)/aV0;
 
         Info<< "2. fresh" << nl
@@ -321,7 +341,7 @@ int main(int argc, char *argv[])
         const label nCall = label(at3.maxLiquidTime()/dt + 0.5);
         for (label k = 1; k <= nCall + 2; ++k)
         {
-            const label n = model3->absorb(cloud, alpha, dt, dV, dM);
+            const label n = absorbAndApply(model3(), cloud, alpha, dt, dV, dM);
             if (k < nCall)
             {
                 nEarly += n;
@@ -401,7 +421,7 @@ int main(int argc, char *argv[])
         const scalar aV0 = alphaVolume(alpha);
         const vector P = momentum(cloud);
         const scalarField alphaOld(alpha.primitiveField());
-        const label n = model->absorb(cloud, alpha, dt, dV, dM);
+        const label n = absorbAndApply(model(), cloud, alpha, dt, dV, dM);
 
         // The excess shared in proportion to the room of the neighbours
         const scalar excess = v - (1 - alphaOld[c0])*V[c0];
@@ -461,7 +481,7 @@ int main(int argc, char *argv[])
 
         const scalar aV0 = alphaVolume(alpha);
         const vector P = momentum(cloud);
-        const label n = model->absorb(cloud, alpha, dt, dV, dM);
+        const label n = absorbAndApply(model(), cloud, alpha, dt, dV, dM);
 
         const scalar placed = gSum(dV);
         const scalar kept = cloud.totalVolume();
@@ -506,12 +526,12 @@ int main(int argc, char *argv[])
         addParticle(cloud, point(0.55, 0.55, 0.35), Up, 1e-5, true);
 
         const scalar aV0 = alphaVolume(alpha);
-        const label nNone = none->absorb(cloud, alpha, dt, dV, dM);
+        const label nNone = absorbAndApply(none(), cloud, alpha, dt, dV, dM);
         const bool noneIdle =
             nNone == 0 && cloud.size() == 1 && gMax(mag(dV)) == 0
          && alphaVolume(alpha) == aV0;
 
-        const label n5 = model5->absorb(cloud, alpha, dt, dV, dM);
+        const label n5 = absorbAndApply(model5(), cloud, alpha, dt, dV, dM);
         const scalar mMax = gMax(mag(dM));
 
         Info<< "5. options" << nl

@@ -50,6 +50,7 @@ Usage
 #include "sphCloud.H"
 #include "seedingModel.H"
 #include "absorptionModel.H"
+#include "alphaTransfer.H"
 #include "rigidBody.H"
 #include "Random.H"
 
@@ -112,6 +113,25 @@ label countInside(const sphCloud& cloud, const rigidBody& body, scalar& dMin)
     }
     reduce(dMin, minOp<scalar>());
     return returnReduce(n, sumOp<label>());
+}
+
+
+//- Absorb, and apply the volume that comes back to alpha as sphCoupling
+//  does (absorb() itself leaves alpha as it is)
+label absorbAndApply
+(
+    absorptionModel& model,
+    sphCloud& cloud,
+    volScalarField& alpha,
+    const scalar dt,
+    scalarField& dV,
+    vectorField& dM
+)
+{
+    const label n = model.absorb(cloud, alpha, dt, dV, dM);
+    alphaTransfer::add(alpha, dV);
+    alpha.correctBoundaryConditions();
+    return n;
 }
 
 } // End anonymous namespace
@@ -338,7 +358,8 @@ int main(int argc, char *argv[])
             absorptionModel::New(cloud.subModels(), mesh);
         scalarField dV;
         vectorField dM;
-        const label nAbs = absorption->absorb(cloud, alpha, dt, dV, dM);
+        const label nAbs =
+            absorbAndApply(absorption(), cloud, alpha, dt, dV, dM);
 
         const scalarField& V = mesh.V().field();
         const scalarField& chi = bodies.solidFraction();

@@ -15,6 +15,7 @@ License
 #include "clockValue.H"
 #include "entryCheck.H"
 #include "alphaBoundsCheck.H"
+#include "alphaTransfer.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -495,6 +496,9 @@ void Foam::sphCoupling::absorbParticles(const scalar deltaT)
     const scalarField rho0(rho_.primitiveField());
     const scalarField& V = mesh_.V();
 
+    // Volume can come back only if some processor has particles
+    const bool any = returnReduce(cloud_.size() > 0, orOp<bool>());
+
     scalarField dVolume;
     vectorField dMomentum;
 
@@ -502,6 +506,14 @@ void Foam::sphCoupling::absorbParticles(const scalar deltaT)
     (
         cloud_, alpha_, deltaT, dVolume, dMomentum
     );
+
+    // What the model gives back: the volume into alpha, the momentum into
+    // U, conservatively: U' = (rho U V + dM)/(rho' V)
+    if (any)
+    {
+        alphaTransfer::add(alpha_, dVolume);
+        alpha_.correctBoundaryConditions();
+    }
 
     vectorField& Ucells = U_.primitiveFieldRef();
     forAll(dVolume, celli)
@@ -528,15 +540,8 @@ void Foam::sphCoupling::seedParticles()
 
     nSeeded_ = seeding_->seed(alpha_, U_, rhoLiquid_, seeded, dV);
 
-    scalarField& alphaCells = alpha_.primitiveFieldRef();
-    const scalarField& V = mesh_.V();
-    forAll(alphaCells, celli)
-    {
-        if (dV[celli] > 0)
-        {
-            alphaCells[celli] -= dV[celli]/V[celli];
-        }
-    }
+    // The volume the new particles carry leaves alpha
+    alphaTransfer::take(alpha_, dV);
 
     cloud_.addParticles(seeded);
 

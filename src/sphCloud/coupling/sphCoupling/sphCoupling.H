@@ -22,12 +22,15 @@ Description
        the mesh along the same displacement (walls reflect, open patches
        remove and count the volume as outflow, processor patches transfer)
        and take the SPH end velocity;
-    -# absorption: particles that fell back into liquid return their
-       volume (and momentum) to alpha (and U) (absorptionModel); a cell's
-       velocity takes the returned momentum conservatively,
-       U' = (rho U V + dM)/(rho' V) with rho' the density after;
+    -# absorption: the model (absorptionModel) chooses the particles that
+       fell back into liquid and returns the volume and momentum they give
+       back per cell; the coupling applies both here, the volume to alpha
+       (alphaTransfer::add, of the library volumeTransfer) and the momentum
+       to a cell's velocity conservatively, U' = (rho U V + dM)/(rho' V)
+       with rho' the density after;
     -# seeding: under-resolved surface cells hand liquid to new particles
-       (seedingModel); the volume they carry leaves alpha in the same step.
+       (seedingModel); the volume they carry leaves alpha in the same step
+       (alphaTransfer::take).
 
     The volume a parcel carries is its liquid volume at the grid's liquid
     density and never changes; its SPH density evolves by continuity.  Mass

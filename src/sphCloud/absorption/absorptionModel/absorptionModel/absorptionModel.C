@@ -11,9 +11,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "absorptionModel.H"
-#include "processorPolyPatch.H"
-#include "processorCyclicPolyPatch.H"
-#include "syncTools.H"
+#include "roomSpill.H"
 
 #include <algorithm>
 
@@ -53,9 +51,6 @@ void Foam::absorptionModel::deposit
 ) const
 {
     const label nCells = mesh_.nCells();
-    const label nInternal = mesh_.nInternalFaces();
-    const labelUList& owner = mesh_.faceOwner();
-    const labelUList& neighbour = mesh_.faceNeighbour();
 
     left = v;
 
@@ -95,49 +90,17 @@ void Foam::absorptionModel::deposit
     // 2. The rest to the face neighbours, here and across processors, in
     //    rounds: a cell whose neighbour was asked for more than its
     //    room offers the rest to the others in the next round
-
-    // Processor faces (not processorCyclic: serial has no such neighbours)
-    const label nBFaces = mesh_.nBoundaryFaces();
-    boolList onProcessor(nBFaces, false);
-    for (const polyPatch& pp : mesh_.boundaryMesh())
-    {
-        if
-        (
-            isA<processorPolyPatch>(pp)
-         && !isA<processorCyclicPolyPatch>(pp)
-        )
-        {
-            forAll(pp, i)
-            {
-                onProcessor[pp.start() + i - nInternal] = true;
-            }
-        }
-    }
+    roomSpill spill(procFaces_);
 
     // Rounds until nothing moves (a bound, for safety)
     const label nRounds = 10;
 
     for (label round = 0; round < nRounds; ++round)
     {
-        // Whether any processor has something left: the rest is
-        // collective
         L = Zero;
         for (const label i : order)
         {
             L[cells[i]] += left[i];
-        }
-        bool any = false;
-        forAll(L, celli)
-        {
-            if (L[celli] > 0)
-            {
-                any = true;
-                break;
-            }
-        }
-        if (!returnReduce(any, orOp<bool>()))
-        {
-            return;
         }
 
         scalarField R(nCells);
@@ -145,93 +108,11 @@ void Foam::absorptionModel::deposit
         {
             R[celli] = room(celli, alpha0, dVolume);
         }
-        scalarField nbrR;
-        syncTools::swapBoundaryCellList(mesh_, R, nbrR);
 
-        // Each cell's offer, as a fraction of each neighbour's room
-        scalarField sumR(nCells, Zero);
-        for (label facei = 0; facei < nInternal; ++facei)
-        {
-            sumR[owner[facei]] += R[neighbour[facei]];
-            sumR[neighbour[facei]] += R[owner[facei]];
-        }
-        forAll(onProcessor, bf)
-        {
-            if (onProcessor[bf])
-            {
-                sumR[owner[nInternal + bf]] += nbrR[bf];
-            }
-        }
-
-        scalarField f(nCells, Zero);
-        forAll(f, celli)
-        {
-            if (L[celli] > 0 && sumR[celli] > 0)
-            {
-                f[celli] = min(L[celli]/sumR[celli], scalar(1));
-            }
-        }
-        scalarField nbrF;
-        syncTools::swapBoundaryCellList(mesh_, f, nbrF);
-
-        // What each cell is asked for, and the fraction of it it takes
-        scalarField asked(nCells, Zero);
-        for (label facei = 0; facei < nInternal; ++facei)
-        {
-            const label o = owner[facei];
-            const label n = neighbour[facei];
-            asked[n] += f[o]*R[n];
-            asked[o] += f[n]*R[o];
-        }
-        forAll(onProcessor, bf)
-        {
-            if (onProcessor[bf])
-            {
-                const label o = owner[nInternal + bf];
-                asked[o] += nbrF[bf]*R[o];
-            }
-        }
-
-        scalarField g(nCells, scalar(1));
-        forAll(g, celli)
-        {
-            if (asked[celli] > R[celli])
-            {
-                g[celli] = R[celli]/asked[celli];
-            }
-        }
-        scalarField nbrG;
-        syncTools::swapBoundaryCellList(mesh_, g, nbrG);
-
-        // Volume from o to n: f[o]*R[n]*g[n], the same product on both sides
-        // of a processor face, so what leaves one side arrives on the other
-        scalarField given(nCells, Zero);
-        for (label facei = 0; facei < nInternal; ++facei)
-        {
-            const label o = owner[facei];
-            const label n = neighbour[facei];
-            given[o] += f[o]*R[n]*g[n];
-            given[n] += f[n]*R[o]*g[o];
-        }
-        forAll(onProcessor, bf)
-        {
-            if (onProcessor[bf])
-            {
-                const label o = owner[nInternal + bf];
-                given[o] += f[o]*nbrR[bf]*nbrG[bf];
-            }
-        }
-
-        bool moved = false;
-        forAll(given, celli)
-        {
-            if (given[celli] > 0)
-            {
-                moved = true;
-                break;
-            }
-        }
-        if (!returnReduce(moved, orOp<bool>()))
+        // Collective: false when nothing is left, or nothing can move,
+        // on any processor
+        scalarField given;
+        if (!spill.offer(L, R, given))
         {
             return;
         }
@@ -272,64 +153,9 @@ void Foam::absorptionModel::deposit
                 dMomentum[celli] += rest*mGiven[celli];
             }
         }
-        vectorField nbrMGiven;
-        syncTools::swapBoundaryCellList(mesh_, mGiven, nbrMGiven);
 
-        for (label facei = 0; facei < nInternal; ++facei)
-        {
-            const label o = owner[facei];
-            const label n = neighbour[facei];
-
-            const scalar toN = f[o]*R[n]*g[n];
-            if (toN > 0)
-            {
-                dVolume[n] += toN;
-                dMomentum[n] += toN*mGiven[o];
-            }
-
-            const scalar toO = f[n]*R[o]*g[o];
-            if (toO > 0)
-            {
-                dVolume[o] += toO;
-                dMomentum[o] += toO*mGiven[n];
-            }
-        }
-        forAll(onProcessor, bf)
-        {
-            if (onProcessor[bf])
-            {
-                const label o = owner[nInternal + bf];
-                const scalar in = nbrF[bf]*R[o]*g[o];
-                if (in > 0)
-                {
-                    dVolume[o] += in;
-                    dMomentum[o] += in*nbrMGiven[bf];
-                }
-            }
-        }
+        spill.deliver(mGiven, dVolume, dMomentum);
     }
-}
-
-
-void Foam::absorptionModel::applyVolume
-(
-    volScalarField& alpha,
-    const scalarField& alpha0,
-    const scalarField& dVolume
-) const
-{
-    scalarField& a = alpha.primitiveFieldRef();
-    const scalarField& V = mesh_.V();
-
-    forAll(dVolume, celli)
-    {
-        if (dVolume[celli] > 0)
-        {
-            a[celli] = min(alpha0[celli] + dVolume[celli]/V[celli], scalar(1));
-        }
-    }
-
-    alpha.correctBoundaryConditions();
 }
 
 
@@ -351,8 +177,6 @@ Foam::tmp<Foam::scalarField> Foam::absorptionModel::fullness
 Foam::boolList Foam::absorptionModel::giveBack
 (
     sphCloud& cloud,
-    volScalarField& alpha,
-    const scalarField& alpha0,
     const scalarField& full,
     const UList<sphParcel*>& going,
     const labelUList& goingIndex,
@@ -398,8 +222,6 @@ Foam::boolList Foam::absorptionModel::giveBack
         }
     }
 
-    applyVolume(alpha, alpha0, dVolume);
-
     cloud.removeParticles(remove);
 
     return removed;
@@ -416,7 +238,8 @@ Foam::absorptionModel::absorptionModel
 )
 :
     mesh_(mesh),
-    coeffs_(subModels.subOrEmptyDict(modelType + "Coeffs"))
+    coeffs_(subModels.subOrEmptyDict(modelType + "Coeffs")),
+    procFaces_(mesh)
 {}
 
 

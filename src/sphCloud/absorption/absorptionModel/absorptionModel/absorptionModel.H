@@ -18,26 +18,28 @@ Description
 
     The hybrid VOF/SPH report (section 3) eliminates smoothed particles
     "when they fall back into the liquid volume"; a model decides which
-    particles do, returns their volume to alpha and (optionally) their
-    momentum to the grid, and removes them from the cloud.
+    particles do, returns the volume and (optionally) the momentum they
+    give back to the grid, and removes them from the cloud.
 
-    Conservation contract of absorb(): alpha is updated in place so that
-    sum(alpha*V) grows by exactly the volume given back (to round-off),
-    dVolume[celli] is the volume added to cell celli [m^3] and
-    dMomentum[celli] the momentum added to it [kg m/s], i.e. the change of
-    the cell momentum rho*U*V that the solver applies to U.  Alpha never
-    exceeds 1: volume that does not fit in the particle's cell goes to its
-    face neighbours with room (deposit()); what still does not fit stays in
-    the particle, which keeps that volume and stays in the cloud.  So
+    Contract of absorb(), as seeding's: the model decides and returns
+    what goes back, and does not write the grid.  dVolume[celli] is the
+    liquid volume given back to cell celli [m^3] and dMomentum[celli] the
+    momentum [kg m/s], i.e. the change of the cell momentum rho*U*V; the
+    coupling (sphCoupling) applies both in one place, alpha with
+    alphaTransfer::add and U conservatively.  No cell is given more than
+    its room (1 - alpha)V, so alpha never exceeds 1: volume that does not
+    fit in the particle's cell goes to its face neighbours with room
+    (deposit()); what still does not fit stays in the particle, which
+    keeps that volume and stays in the cloud.  So
         sum(dVolume) + (particle volume after) = (particle volume before).
-    Cells whose alpha is above 1 on entry receive nothing and are not
-    changed; alpha below 0 is not corrected here.
+    Cells whose alpha is above 1 receive nothing; alpha below 0 is not
+    corrected here.
 
     deposit() places the particles of one call all together, so that the
     result depends neither on the order of the particles nor on the
     decomposition: the face neighbours across processor boundaries take
     part as the others do, their rooms and shares exchanged through the
-    processor patches (syncTools::swapBoundaryCellList).
+    processor patches (roomSpill, of the library volumeTransfer).
 
     Selected by the keyword absorptionModel in the subModels dictionary of
     constant/sphCloudProperties; coefficients in \<model\>Coeffs.
@@ -62,6 +64,7 @@ Usage
     (
         cloud, alpha1, runTime.deltaTValue(), dVolume, dMomentum
     );
+    alphaTransfer::add(alpha1, dVolume);
     \endverbatim
 
 SourceFiles
@@ -78,6 +81,7 @@ SourceFiles
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "sphCloud.H"
+#include "processorFaces.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -100,6 +104,9 @@ protected:
         //- The model's coefficients (\<type\>Coeffs, empty if absent)
         const dictionary coeffs_;
 
+        //- The mesh's processor faces (deposit's spill across them)
+        const processorFaces procFaces_;
+
 
     // Protected Member Functions
 
@@ -120,10 +127,10 @@ protected:
         //     same in any decomposition), so at most one is left partly;
         //  -# what is left of a cell is offered to its face neighbours (on
         //     this processor or across a processor boundary) in proportion
-        //     to their room, up to all of it; a neighbour asked for more
-        //     than its room by several cells takes the same fraction of
-        //     each offer; the cell's particles give what was taken, again
-        //     in key order, with their momentum.
+        //     to their room, up to all of it (roomSpill); a neighbour
+        //     asked for more than its room by several cells takes the same
+        //     fraction of each offer; the cell's particles give what was
+        //     taken, again in key order, with their momentum.
         //  alpha0 is the alpha at the start of the step (what counts as
         //  full), dVolume the volume already placed; the volume and its
         //  momentum are added to dVolume and dMomentum.  left is what did
@@ -142,15 +149,6 @@ protected:
             scalarField& left
         ) const;
 
-        //- Set alpha = min(alpha0 + dVolume/V, 1) in the cells that
-        //  received volume and correct the boundary conditions
-        void applyVolume
-        (
-            volScalarField& alpha,
-            const scalarField& alpha0,
-            const scalarField& dVolume
-        ) const;
-
         //- How full each cell counts for deposit(): alpha0, plus the
         //  solid fraction of the cloud's moving bodies (at most 1), so
         //  that no liquid is put inside a body
@@ -163,8 +161,8 @@ protected:
         //- Give the chosen particles back to the grid together: their
         //  volume (and, with returnMomentum, their momentum rho*v*U)
         //  placed by deposit() in cells whose fullness is given by full
-        //  (alpha0, plus the solid fraction of bodies), alpha updated by
-        //  applyVolume(), the particles that fitted whole removed from
+        //  (alpha, plus the solid fraction of bodies) and added to dVolume
+        //  and dMomentum, the particles that fitted whole removed from
         //  the cloud, the others left with what did not fit.  going holds
         //  the chosen particles, goingIndex their places in the cloud.
         //  Returns per chosen particle whether it was removed; nPartial
@@ -172,8 +170,6 @@ protected:
         boolList giveBack
         (
             sphCloud& cloud,
-            volScalarField& alpha,
-            const scalarField& alpha0,
             const scalarField& full,
             const UList<sphParcel*>& going,
             const labelUList& goingIndex,
@@ -240,16 +236,17 @@ public:
             return coeffs_;
         }
 
-        //- Absorb particles of the cloud into alpha over a grid time step
-        //  deltaT (called once per step): updates the particles' state,
-        //  returns volume (and momentum) to the grid, updates alpha in
-        //  place, sets dVolume [m^3] and dMomentum [kg m/s] per cell
-        //  (sized to the number of cells), removes the absorbed particles.
-        //  Returns the number of particles removed on this processor.
+        //- Absorb particles of the cloud over a grid time step deltaT
+        //  (called once per step): updates the particles' state, sets the
+        //  volume dVolume [m^3] and momentum dMomentum [kg m/s] they give
+        //  back per cell (sized to the number of cells; alpha is not
+        //  changed: the caller applies them), removes the absorbed
+        //  particles.  Returns the number of particles removed on this
+        //  processor.  Collective.
         virtual label absorb
         (
             sphCloud& cloud,
-            volScalarField& alpha,
+            const volScalarField& alpha,
             const scalar deltaT,
             scalarField& dVolume,
             vectorField& dMomentum

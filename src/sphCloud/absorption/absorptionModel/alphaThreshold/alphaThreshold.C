@@ -119,7 +119,7 @@ Foam::absorptionModels::alphaThreshold::alphaThreshold
 Foam::label Foam::absorptionModels::alphaThreshold::absorb
 (
     sphCloud& cloud,
-    volScalarField& alpha,
+    const volScalarField& alpha,
     const scalar deltaT,
     scalarField& dVolume,
     vectorField& dMomentum
@@ -135,8 +135,8 @@ Foam::label Foam::absorptionModels::alphaThreshold::absorb
     nPartial_ = 0;
     carriedVolume_ = 0;
 
-    // Not on an empty local cloud alone: applyVolume corrects the
-    // boundary conditions of alpha, which all processors do together
+    // Not on an empty local cloud alone: deposit() exchanges values
+    // across processors, which all processors do together
     if (!cloud.active())
     {
         return 0;
@@ -195,8 +195,8 @@ Foam::label Foam::absorptionModels::alphaThreshold::absorb
     (
         giveBack
         (
-            cloud, alpha, alpha0, full, going, goingIndex, returnMomentum_,
-            dVolume, dMomentum, nPartial_, carriedVolume_
+            cloud, full, going, goingIndex, returnMomentum_, dVolume,
+            dMomentum, nPartial_, carriedVolume_
         )
     );
 

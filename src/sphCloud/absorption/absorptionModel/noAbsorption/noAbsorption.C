@@ -42,7 +42,7 @@ Foam::absorptionModels::noAbsorption::noAbsorption
 Foam::label Foam::absorptionModels::noAbsorption::absorb
 (
     sphCloud&,
-    volScalarField& alpha,
+    const volScalarField& alpha,
     const scalar,
     scalarField& dVolume,
     vectorField& dMomentum

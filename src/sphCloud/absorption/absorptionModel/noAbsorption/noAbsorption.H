@@ -67,7 +67,7 @@ public:
         virtual label absorb
         (
             sphCloud& cloud,
-            volScalarField& alpha,
+            const volScalarField& alpha,
             const scalar deltaT,
             scalarField& dVolume,
             vectorField& dMomentum

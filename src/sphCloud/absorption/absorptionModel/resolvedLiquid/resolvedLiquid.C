@@ -146,7 +146,7 @@ Foam::absorptionModels::resolvedLiquid::resolvedLiquid
 Foam::label Foam::absorptionModels::resolvedLiquid::absorb
 (
     sphCloud& cloud,
-    volScalarField& alpha,
+    const volScalarField& alpha,
     const scalar deltaT,
     scalarField& dVolume,
     vectorField& dMomentum
@@ -271,8 +271,8 @@ Foam::label Foam::absorptionModels::resolvedLiquid::absorb
     (
         giveBack
         (
-            cloud, alpha, alpha0, full, going, goingIndex, returnMomentum_,
-            dVolume, dMomentum, nPartial_, carriedVolume_
+            cloud, full, going, goingIndex, returnMomentum_, dVolume,
+            dMomentum, nPartial_, carriedVolume_
         )
     );
 
