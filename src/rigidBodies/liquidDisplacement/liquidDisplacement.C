@@ -11,9 +11,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "liquidDisplacement.H"
-#include "syncTools.H"
-#include "processorPolyPatch.H"
-#include "processorCyclicPolyPatch.H"
+#include "PstreamReduceOps.H"
 
 // * * * * * * * * * * * * * * Local Definitions * * * * * * * * * * * * * * //
 
@@ -42,37 +40,8 @@ Foam::liquidDisplacement::liquidDisplacement
 :
     mesh_(mesh),
     maxPasses_(maxPasses),
-    cellProcFaces_(mesh.nCells()),
-    procCells_(),
-    procFaces_(),
-    procArea_(mesh.nBoundaryFaces(), Zero)
-{
-    DynamicList<label> cells;
-    DynamicList<label> faces;
-    for (const polyPatch& pp : mesh_.boundaryMesh())
-    {
-        if
-        (
-            isA<processorPolyPatch>(pp)
-         && !isA<processorCyclicPolyPatch>(pp)
-        )
-        {
-            const scalarField& sf =
-                mesh_.magSf().boundaryField()[pp.index()];
-            forAll(pp, i)
-            {
-                const label celli = mesh_.faceOwner()[pp.start() + i];
-                const label bf = pp.start() + i - mesh_.nInternalFaces();
-                cells.append(celli);
-                faces.append(bf);
-                cellProcFaces_[celli].append(bf);
-                procArea_[bf] = sf[i];
-            }
-        }
-    }
-    procCells_.transfer(cells);
-    procFaces_.transfer(faces);
-}
+    procFaces_(mesh)
+{}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -95,7 +64,7 @@ Foam::liquidDisplacement::result Foam::liquidDisplacement::displace
 
     // The signed distance of the cells on the other side of processor faces
     scalarField nbrD;
-    syncTools::swapBoundaryCellList(mesh_, d, nbrD);
+    procFaces_.neighbourValues(d, nbrD);
 
     // Take the liquid out of the body
     scalarField E(a.size(), Zero);
@@ -127,9 +96,9 @@ Foam::liquidDisplacement::result Foam::liquidDisplacement::displace
     // and level, away from the body, where the way up is the body
     const vectorField& C = mesh_.C().primitiveField();
     scalarField nbrChi;
-    syncTools::swapBoundaryCellList(mesh_, chi, nbrChi);
+    procFaces_.neighbourValues(chi, nbrChi);
     pointField nbrC;
-    syncTools::swapBoundaryCellPositions(mesh_, C, nbrC);
+    procFaces_.neighbourPositions(C, nbrC);
 
     scalarField R(a.size(), Zero);
     scalarField inE(a.size(), Zero);
@@ -253,13 +222,13 @@ Foam::liquidDisplacement::result Foam::liquidDisplacement::displace
                 }
             }
         }
-        for (const label bf : cellProcFaces_[celli])
+        for (const label bf : procFaces_.cellFaces()[celli])
         {
             if (accepts(step, celli, nbrC[bf], nbrD[bf], nbrChi[bf]))
             {
                 toCells.append(-1);
                 toFaces.append(bf);
-                toArea.append(procArea_[bf]);
+                toArea.append(procFaces_.area()[bf]);
             }
         }
     };
@@ -337,12 +306,12 @@ Foam::liquidDisplacement::result Foam::liquidDisplacement::displace
         // increases along it)
         if (Pstream::parRun())
         {
-            syncTools::swapBoundaryFaceList(mesh_, sentE);
-            syncTools::swapBoundaryFaceList(mesh_, sentR);
-            forAll(procCells_, i)
+            procFaces_.exchange(sentE);
+            procFaces_.exchange(sentR);
+            forAll(procFaces_.cells(), i)
             {
-                const label celli = procCells_[i];
-                const label bf = procFaces_[i];
+                const label celli = procFaces_.cells()[i];
+                const label bf = procFaces_.faces()[i];
                 if (sentE[bf] > 0 || sentR[bf] > 0)
                 {
                     inE[celli] += sentE[bf];

@@ -36,10 +36,15 @@ Description
     sweeps (what a cell receives in a pass moves in the next one) over the
     cells in ascending order, so the result does not depend on the order
     of the loops.  Across processor
-    faces the volume goes with syncTools::swapBoundaryFaceList and the
-    neighbours' d come with syncTools::swapBoundaryCellList, as in
-    alphaBounding; sums are reduced, so a decomposed run moves the liquid
-    as a serial one does.  What has found no room after the last pass (a
+    faces (processorFaces, of the library volumeTransfer, as for
+    alphaBounding and the absorbed particles' roomSpill) the volume goes
+    with processorFaces::exchange and the neighbours' d, chi and centres
+    come with it too; sums are reduced, so a decomposed run moves the
+    liquid as a serial one does.
+
+    The walk is not roomSpill: it follows the body's distance and gravity
+    and shares by face area, not by room, and a cell keeps what fits
+    before it passes the rest on.  What has found no room after the last pass (a
     full tank, a body over it on the way up) goes back
     to the cells it came from in proportion to what they gave.  The liquid
     volume sum alpha V is unchanged up to round-off.
@@ -73,6 +78,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "volFields.H"
 #include "surfaceFields.H"
+#include "processorFaces.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -93,15 +99,8 @@ class liquidDisplacement
         //- Most passes of the walk outwards per step
         label maxPasses_;
 
-        //- Boundary face indices of the processor faces of each cell
-        labelListList cellProcFaces_;
-
-        //- Owner cell and boundary face index of the processor faces
-        labelList procCells_;
-        labelList procFaces_;
-
-        //- Area of the processor faces, by boundary face index
-        scalarField procArea_;
+        //- The processor faces: each cell's, their owner cells and areas
+        const processorFaces procFaces_;
 
 
 public:
