@@ -18,6 +18,5 @@ License
 if (fvOptions.appliesToField(alpha1.name()))
 {
     fvOptions.correct(alpha1);
-    alpha2 = 1.0 - alpha1;
-    rho == alpha1*rho1 + alpha2*rho2;
+    #include "updateMixture.H"
 }

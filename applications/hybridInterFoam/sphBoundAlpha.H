@@ -17,6 +17,5 @@ License
 // says so.
 if (sphPtr.valid() && sphPtr->boundAlpha(alpha1, alphaTolerance))
 {
-    alpha2 = 1.0 - alpha1;
-    rho == alpha1*rho1 + alpha2*rho2;
+    #include "updateMixture.H"
 }

@@ -20,8 +20,7 @@ if (sphPtr.valid())
 {
     sphPtr->evolve();
 
-    alpha2 = 1.0 - alpha1;
-    rho == alpha1*rho1 + alpha2*rho2;
+    #include "updateMixture.H"
     mixture.correct();
 
     particleVolume = sphPtr->particleVolume();
