@@ -41,7 +41,8 @@ Description
 
 Usage
     \verbatim
-    roomSpill spill(processorFaces(mesh));
+    const processorFaces procFaces(mesh);
+    roomSpill spill(procFaces);
     for (label round = 0; round < nRounds; ++round)
     {
         // left: volume still to place per cell; room: (1 - alpha)V - placed

@@ -496,7 +496,10 @@ void Foam::sphCoupling::absorbParticles(const scalar deltaT)
     const scalarField rho0(rho_.primitiveField());
     const scalarField& V = mesh_.V();
 
-    // Volume can come back only if some processor has particles
+    // Volume can come back only if some processor has particles; only
+    // then are alpha's boundary values (which seeding's gradient reads)
+    // corrected here, as resolvedLiquid did when it wrote alpha itself
+    // (alphaThreshold corrected them in every step)
     const bool any = returnReduce(cloud_.size() > 0, orOp<bool>());
 
     scalarField dVolume;
