@@ -37,3 +37,50 @@ def test_splash_is_stable(tmp_path, speed, gamma, max_co, spacing):
     # bounded: never more particles than the liquid could make
     assert r["particlesMax"] < 20000, r
     assert r["outside"] == 0, r
+
+
+def _study3d():
+    import importlib.util
+    from pathlib import Path
+    path = Path(__file__).resolve().parents[1] / "bench" / "splashStudy" \
+        / "study3d.py"
+    spec = importlib.util.spec_from_file_location("study3d", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.mark.slow
+def test_inelastic_walls_do_not_stall_the_tracking(tmp_path):
+    """restitution 0: spray that lands on the walls keeps no velocity into
+    them, and tracking it must not stall.  The 3D vertical throw of the
+    splash study on 24 x 36 x 24 cells with the default cloud and
+    restitution 0: before the fix of sphParcel::move it hung at t = 0.114 s
+    (a particle on a wall hit it again and again without moving, 5 min of
+    CPU without a step); now it ends in about 11 s, the particles that
+    stall end their move where they are, and the ledger closes."""
+    from conftest import read_ledger, run
+    from foamlib import FoamFile
+
+    study3d = _study3d()
+    case = study3d.make_case(tmp_path, 24, "hybridInterFoam", 0.15, 0.05)
+    defaults = study3d.s2.PROJECT / "etc" / "caseDicts" / \
+        "sphCloudProperties"
+    props = case / "constant" / "sphCloudProperties"
+    props.write_text(defaults.read_text())
+    FoamFile(props)["solution"] = {"restitution": 0}
+    r = run(["hybridInterFoam"], case, timeout=240)
+    assert "End" in r.output
+    stalls = [int(line.split(":")[1].split()[0])
+              for line in r.output.splitlines()
+              if "held on a wall" in line]
+    assert stalls, "no particle stalled: the case no longer tests the fix"
+    ledger = read_ledger(case)
+    assert abs(ledger["time"][-1] - 0.15) < 1e-9
+    # the study case's solver tolerances set the drift (1.8e-5 of the
+    # liquid measured), not the stalled particles
+    assert abs(ledger["drift"][-1]) < 1e-4 * ledger["cells"][0]
+    counts = [int(line.split("particles =")[1].split()[0])
+              for line in r.output.splitlines()
+              if line.startswith("Cloud sphCloud: particles =")]
+    assert max(counts) > 100

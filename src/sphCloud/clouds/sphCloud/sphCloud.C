@@ -480,6 +480,14 @@ Foam::scalar Foam::sphCloud::moveParticles
         }
     }
 
+    const label nStalled = returnReduce(td.nStalled(), sumOp<label>());
+    if (nStalled)
+    {
+        Info<< "Cloud " << name() << ": " << nStalled << " particles held"
+            << " on a wall (face hits without progress) ended their move"
+            << " where they were" << endl;
+    }
+
     const scalar vOut = returnReduce(td.outflowVolume(), sumOp<scalar>());
     const label nOut = returnReduce(td.nOutflow(), sumOp<label>());
 

@@ -43,7 +43,8 @@ Foam::sphParcel::trackingData::trackingData
     bodies_(nullptr),
     wallImpulse_(nullptr),
     nBodyHits_(0),
-    nBodyStuck_(0)
+    nBodyStuck_(0),
+    nStalled_(0)
 {
     if (restitution_ < 0 || restitution_ > 1)
     {
@@ -97,6 +98,30 @@ Foam::sphParcel::sphParcel
 {}
 
 
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::vector Foam::sphParcel::reflected
+(
+    const vector& U,
+    const vector& n,
+    const scalar Un,
+    const scalar e
+)
+{
+    vector Ur(U - (1 + e)*Un*n);
+
+    // With e = 0 the normal part is round-off of either sign: none may
+    // be left pointing into the wall
+    const scalar Urn = Ur & n;
+    if (Urn > 0)
+    {
+        Ur -= Urn*n;
+    }
+
+    return Ur;
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 bool Foam::sphParcel::move
@@ -109,6 +134,16 @@ bool Foam::sphParcel::move
     td.switchProcessor = false;
     td.keepParticle = true;
 
+    // Face hits in a row that move the particle by no more than this
+    // fraction of its step.  A particle pressed against a wall with a
+    // velocity into it of round-off size (after an inelastic bounce,
+    // restitution 0) hits the wall again and again without moving; so
+    // may one at a point where many faces meet, a few times.  After
+    // maxStalls such hits it ends its step where it is.
+    static const scalar stallFraction = 1e-9;
+    static const label maxStalls = 100;
+    label nStalls = 0;
+
     while (td.keepParticle && !td.switchProcessor && stepFraction() < 1)
     {
         const scalar f0 = stepFraction();
@@ -117,6 +152,17 @@ bool Foam::sphParcel::move
         trackToAndHitFace(f*trackTime*U_, f, cloud, td);
 
         age_ += (stepFraction() - f0)*trackTime;
+
+        if (stepFraction() - f0 > stallFraction)
+        {
+            nStalls = 0;
+        }
+        else if (++nStalls >= maxStalls && td.keepParticle)
+        {
+            age_ += (1 - stepFraction())*trackTime;
+            stepFraction() = 1;
+            td.addStalled();
+        }
     }
 
     if (td.bodies() && td.keepParticle && !td.switchProcessor)
@@ -178,7 +224,7 @@ void Foam::sphParcel::hitWallPatch(Cloud<sphParcel>&, trackingData& td)
     // away (e.g. after an earlier reflection in the same step) is left alone
     if (Un > 0)
     {
-        U_ -= (1 + e)*Un*nw;
+        U_ = reflected(U_, nw, Un, e);
     }
 
     // The end-of-step velocity meets the same wall.  The velocity the
@@ -189,7 +235,7 @@ void Foam::sphParcel::hitWallPatch(Cloud<sphParcel>&, trackingData& td)
         UKeptn = UEnd_ & nw;
         if (UKeptn > 0)
         {
-            UEnd_ -= (1 + e)*UKeptn*nw;
+            UEnd_ = reflected(UEnd_, nw, UKeptn, e);
         }
     }
 

@@ -126,6 +126,20 @@ class sphParcel
         vector UEnd_;
 
 
+    // Private Member Functions
+
+        //- U reflected off a wall of unit normal n (out of the domain) it
+        //  approaches at Un = U & n > 0, keeping e of Un; no normal part
+        //  into the wall is left, round-off included
+        static vector reflected
+        (
+            const vector& U,
+            const vector& n,
+            const scalar Un,
+            const scalar e
+        );
+
+
 public:
 
     friend class Cloud<sphParcel>;
@@ -164,6 +178,10 @@ public:
             //- Particles that could not be put back out (the surface point
             //  beyond a wall of the mesh)
             label nBodyStuck_;
+
+            //- Particles that ended their step where they were after
+            //  face hits without progress (sphParcel::move)
+            label nStalled_;
 
 
     public:
@@ -261,6 +279,16 @@ public:
                 {
                     ++nBodyStuck_;
                 }
+            }
+
+            label nStalled() const
+            {
+                return nStalled_;
+            }
+
+            void addStalled()
+            {
+                ++nStalled_;
             }
     };
 
