@@ -45,6 +45,9 @@ Foam::sphCoupling::sphCoupling
     halo_(),
     moveSeconds_(0),
     sphSeconds_(0),
+    absorbSeconds_(0),
+    seedSeconds_(0),
+    boundSeconds_(0),
     nSeeded_(0),
     nAbsorbed_(0),
     nSubSteps_(0),
@@ -565,7 +568,9 @@ bool Foam::sphCoupling::boundAlpha
         return false;
     }
 
+    const clockValue boundStart(true);
     const label nRepairs = bounding_->correct(alpha);
+    boundSeconds_ += boundStart.elapsed();
 
     if (nRepairs)
     {
@@ -616,9 +621,13 @@ void Foam::sphCoupling::evolve()
 
     checkSpeeds();
 
+    const clockValue absorbStart(true);
     absorbParticles(deltaT);
+    absorbSeconds_ += absorbStart.elapsed();
 
+    const clockValue seedStart(true);
     seedParticles();
+    seedSeconds_ += seedStart.elapsed();
 
     alpha_.correctBoundaryConditions();
     U_.correctBoundaryConditions();
@@ -667,6 +676,12 @@ void Foam::sphCoupling::report() const
     }
 
     Info<< "    tracking and processor transfer: " << move << " s" << nl
+        << "    absorption: "
+        << returnReduce(absorbSeconds_, maxOp<scalar>()) << " s" << nl
+        << "    seeding: "
+        << returnReduce(seedSeconds_, maxOp<scalar>()) << " s" << nl
+        << "    alpha repair: "
+        << returnReduce(boundSeconds_, maxOp<scalar>()) << " s" << nl
         << endl;
 
     if (nFastSteps_)

@@ -157,6 +157,12 @@ class sphCoupling
         //- Wall-clock seconds in SPH (the halo exchanges included)
         scalar sphSeconds_;
 
+        //- Wall-clock seconds in the absorption, the seeding and the
+        //  alpha repair (their scans of the mesh included)
+        scalar absorbSeconds_;
+        scalar seedSeconds_;
+        mutable scalar boundSeconds_;
+
         // Statistics of the last step (all processors)
 
             label nSeeded_;
