@@ -73,6 +73,8 @@ Usage
 
 SourceFiles
     surfaceDecimation.C
+    surfaceDecimationCollapse.C
+    surfaceDecimationFlip.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -171,6 +173,12 @@ private:
 
 
     // Private Member Functions
+
+        //- Position of point i in a triangle, -1 if not in it
+        static label where(const triFace& f, const label i)
+        {
+            return f[0] == i ? 0 : f[1] == i ? 1 : f[2] == i ? 2 : -1;
+        }
 
         //- Set up the adjacency, quadrics and lengths
         void initialise();
