@@ -3,28 +3,14 @@ already written time 0.05, with one thing wrong.  The solver must stop with
 an OpenFOAM-style fatal error that names the file and the entry, exit
 non-zero, and leave the time directories already written untouched."""
 
-import hashlib
-from pathlib import Path
 
 import pytest
 from foamlib import FoamCase, FoamFile
 
-from conftest import run
+from conftest import digest, run
 
 
-def digest(case):
-    """Hash of every time directory and its files."""
-    h = hashlib.sha256()
-    for d in sorted(Path(case).iterdir()):
-        try:
-            float(d.name)
-        except ValueError:
-            continue
-        for f in sorted(d.rglob("*")):
-            if f.is_file():
-                h.update(str(f.relative_to(case)).encode())
-                h.update(f.read_bytes())
-    return h.hexdigest()
+
 
 
 @pytest.fixture

@@ -12,8 +12,7 @@ import numpy as np
 import pytest
 from foamlib import FoamCase, FoamFieldFile, FoamFile
 
-from conftest import read_ledger, run
-from test_bad_input import digest
+from conftest import digest, read_ledger, run
 
 CASE = Path(__file__).resolve().parent / "cases" / "dropSplash2D"
 

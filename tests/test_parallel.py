@@ -15,18 +15,17 @@ Also: a cloud pushed across a processor boundary keeps its particles and
 volume; one rank failing ends the whole run with a non-zero exit (never a
 hang); a hostfile naming localhost runs, as a run on a cluster would."""
 
-import os
 import re
 import shutil
-import signal
-import subprocess
 from pathlib import Path
 
 import numpy as np
 import pytest
 from foamlib import FoamCase, FoamFieldFile, FoamFile
 
-from conftest import PROJECT, read_ledger, run
+from conftest import (
+    DECOMPOSITIONS, PROJECT, mpirun, read_ledger, run, write_decompose_dict,
+)
 
 CASE = PROJECT / "tests" / "cases" / "dropSplash2D"
 
@@ -35,50 +34,9 @@ CASE = PROJECT / "tests" / "cases" / "dropSplash2D"
 # the bulk of the absorption (t ~ 0.015-0.02 s) and a write with particles
 END_TIME = 0.04
 
-# A bound on any single MPI run: a hang is a failure, not a wait
-TIMEOUT = 150
-
-DECOMPOSITIONS = {
-    2: ("simple", (2, 1, 1)),
-    4: ("hierarchical", (2, 2, 1)),
-}
-
 pytestmark = pytest.mark.skipif(
     shutil.which("mpirun") is None, reason="no mpirun"
 )
-
-
-# * * * * * * * * * * * * * * * * Helpers * * * * * * * * * * * * * * * * * #
-
-def mpirun(args, cwd, np_, log, timeout=TIMEOUT, extra=()):
-    """mpirun -np N <args> -parallel in its own process group; the group
-    is killed if it outlives timeout, and the test then fails (a hang)."""
-    cmd = ["mpirun", *extra, "-np", str(np_), "--oversubscribe",
-           *[str(a) for a in args], "-parallel"]
-    proc = subprocess.Popen(
-        cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-        stdin=subprocess.DEVNULL, text=True, start_new_session=True,
-    )
-    try:
-        out, _ = proc.communicate(timeout=timeout)
-    except subprocess.TimeoutExpired:
-        os.killpg(proc.pid, signal.SIGKILL)
-        out, _ = proc.communicate()
-        (Path(cwd) / log).write_text(out or "")
-        pytest.fail(f"{' '.join(cmd)} still running after {timeout} s "
-                    f"in {cwd}: killed (a hang)")
-    (Path(cwd) / log).write_text(out)
-    return proc.returncode, out
-
-
-def write_decompose_dict(case, n, method="simple", split=None):
-    split = split or DECOMPOSITIONS.get(n, (method, (n, 1, 1)))[1]
-    coeffs = "coeffs\n{\n    n (%d %d %d);\n}\n" % tuple(split)
-    (case / "system" / "decomposeParDict").write_text(
-        "FoamFile\n{\n    version 2.0;\n    format ascii;\n"
-        "    class dictionary;\n    object decomposeParDict;\n}\n\n"
-        f"numberOfSubdomains {n};\n\nmethod {method};\n\n{coeffs}"
-    )
 
 
 def prepare(dest, end_time=END_TIME):

@@ -8,11 +8,8 @@ with meshio.  The cubes are made here, in temporary folders.
 """
 
 import json
-import os
 import re
 import shutil
-import signal
-import subprocess
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -20,68 +17,11 @@ import meshio
 import numpy as np
 import pytest
 
-from conftest import run
-from hybridcases.surface import FOAM_HEADER, make_cube
-
-RADIUS = 0.25
-CENTRE = np.array([0.503, 0.497, 0.511])
-SPHERE_VOLUME = 4.0 / 3.0 * np.pi * RADIUS**3
-SPHERE_AREA = 4.0 * np.pi * RADIUS**2
-
-
-@pytest.fixture(scope="module")
-def cubes(tmp_path_factory):
-    """Cubes of 16^3 and 32^3 cells, made once for the module."""
-    root = tmp_path_factory.mktemp("cubes")
-    return {n: make_cube(root / f"cube{n}", n) for n in (16, 32)}
-
-
-NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
-KEYS = (
-    "cellsPerRadius", "particleVolume", "splatVolume", "refinedCells",
-    "badEdges", "conservationError", "volumeError", "areaError",
-    "interfaceCells", "layerCells", "flatHeightError",
+from conftest import (
+    CENTRE, NUMBER, RADIUS, SPHERE_VOLUME, measure,
+    mesh_checks, mpirun_ok, run, write_decompose_dict,
 )
-
-
-def measure(case, *args, check=True):
-    """Run Test-liquidSurface in a case; the printed numbers as a dict."""
-    result = run(
-        ["Test-liquidSurface", "-case", case, *args],
-        cwd=case,
-        check=check,
-        log="log.Test-liquidSurface",
-    )
-    values = {}
-    for key in KEYS:
-        match = re.search(rf"\b{key} ({NUMBER})", result.output)
-        if match:
-            values[key] = float(match.group(1))
-    values["output"] = result.output
-    values["returncode"] = result.returncode
-    return values
-
-
-def mesh_checks(points, triangles):
-    """Bad edges (not used by exactly two triangles of opposite
-    orientation), enclosed volume and area of a triangle surface."""
-    edges = np.concatenate(
-        [triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]]
-    )
-    key = np.sort(edges, axis=1)
-    sign = np.where(edges[:, 0] < edges[:, 1], 1, -1)
-    _, inverse, count = np.unique(
-        key, axis=0, return_inverse=True, return_counts=True
-    )
-    orientation = np.zeros(len(count), dtype=int)
-    np.add.at(orientation, inverse.ravel(), sign)
-    bad = int(np.sum((count != 2) | (orientation != 0)))
-
-    a, b, c = (points[triangles[:, i]] for i in range(3))
-    volume = np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0
-    area = 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1).sum()
-    return bad, volume, area
-
+from hybridcases.surface import FOAM_HEADER, make_cube
 
 # ---------------------------------------------------------------------------
 # The library, through Test-liquidSurface
@@ -449,32 +389,6 @@ def test_utility_bad_settings(surface_case, settings, message):
     assert "hybridSurfaceDict" in result.output
 
 
-DECOMPOSE = (
-    "FoamFile {{ version 2.0; format ascii; class dictionary; "
-    "object decomposeParDict; }}\nnumberOfSubdomains {n};\n"
-    "method simple;\ncoeffs {{ n ({n} 1 1); }}\n"
-)
-
-
-def mpirun(args, cwd, n, log, timeout=600):
-    """mpirun -np n <args> -parallel, killed (and failed) if it hangs."""
-    cmd = ["mpirun", "-np", str(n), "--oversubscribe",
-           *[str(a) for a in args], "-parallel"]
-    proc = subprocess.Popen(
-        cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-        stdin=subprocess.DEVNULL, text=True, start_new_session=True,
-    )
-    try:
-        out, _ = proc.communicate(timeout=timeout)
-    except subprocess.TimeoutExpired:
-        os.killpg(proc.pid, signal.SIGKILL)
-        out, _ = proc.communicate()
-        pytest.fail(f"{' '.join(cmd)} hangs in {cwd}")
-    (Path(cwd) / log).write_text(out)
-    assert proc.returncode == 0, out[-3000:]
-    return out
-
-
 @pytest.mark.slow
 @pytest.mark.skipif(shutil.which("mpirun") is None, reason="no mpirun")
 def test_utility_parallel_equals_serial(surface_case):
@@ -488,7 +402,7 @@ def test_utility_parallel_equals_serial(surface_case):
     case = surface_case
     (case / "system/hybridSurfaceDict").write_text(
         FOAM_HEADER.format("hybridSurfaceDict") + "refinement 2;\n")
-    (case / "system/decomposeParDict").write_text(DECOMPOSE.format(n=2))
+    write_decompose_dict(case, 2)
     run(["decomposePar", "-time", "0:1"], cwd=case)
     out = case / "postProcessing/hybridSurface"
 
@@ -501,7 +415,7 @@ def test_utility_parallel_equals_serial(surface_case):
                                   mesh.cells_dict["triangle"]))
     shutil.rmtree(out)
 
-    log = mpirun(["hybridSurface"], case, 2, "log.parallel")
+    log = mpirun_ok(["hybridSurface"], case, 2, "log.parallel")
     assert "particles              : 1364" in log
     # A particle goes only to the processor its kernel reaches: copies are
     # made of the particles near the cut, not of all 1364
@@ -531,7 +445,7 @@ def test_utility_parallel_equals_serial(surface_case):
     (case / "system/hybridSurfaceDict").write_text(
         FOAM_HEADER.format("hybridSurfaceDict")
         + "refinement 2;\nwriteLattice true;\nwriteImage true;\n")
-    mpirun(["hybridSurface", "-time", "0.5"], case, 2, "log.lattice")
+    mpirun_ok(["hybridSurface", "-time", "0.5"], case, 2, "log.lattice")
     for vtm, ext in (("hybridSurfaceLattice.vtm", "vtu"),
                      ("hybridSurfaceLatticeImage.vtm", "vti")):
         root = ET.parse(out / "0.5" / vtm).getroot()

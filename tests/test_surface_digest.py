@@ -27,9 +27,8 @@ from pathlib import Path
 
 import pytest
 
-from conftest import run
+from conftest import RADIUS, run
 from hybridcases.surface import FOAM_HEADER, make_cube, make_dual_box
-from test_surface import RADIUS
 
 DIGESTS = Path(__file__).resolve().parent / "surface_digests.json"
 SETTINGS = "refinement 2;\nwriteLattice true;\n"

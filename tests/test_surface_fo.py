@@ -10,17 +10,16 @@ into PNG frames.  The case runs once for the module, in a temporary copy.
 import json
 import re
 import shutil
-import struct
 import sys
-from pathlib import Path
 
 import meshio
 import numpy as np
 import pytest
 from foamlib import FoamCase
 
-from conftest import PROJECT, run
-from test_surface import DECOMPOSE, mesh_checks, mpirun
+from conftest import (
+    PROJECT, mesh_checks, mpirun_ok, png_size, run, write_decompose_dict,
+)
 
 CASE = PROJECT / "tests" / "cases" / "dropSplash2D"
 END_TIME = 0.02
@@ -231,11 +230,11 @@ def test_function_object_parallel(tmp_path):
     with open(case / "system/controlDict", "a") as f:
         f.write(FUNCTION)
     (case / "system/hybridSurfaceDict").write_text(DICT)
-    (case / "system/decomposeParDict").write_text(DECOMPOSE.format(n=2))
+    write_decompose_dict(case, 2)
     run(["blockMesh"], cwd=case)
     run(["setFields"], cwd=case)
     run(["decomposePar"], cwd=case)
-    solver = mpirun(["hybridInterFoam"], case, 2, "log.hybridInterFoam")
+    solver = mpirun_ok(["hybridInterFoam"], case, 2, "log.hybridInterFoam")
     assert solver.count("hybridSurface surface write:") == len(TIMES)
     run(["reconstructPar"], cwd=case)
     utility = run(["hybridSurface", "-noZero"], cwd=case)
@@ -283,12 +282,7 @@ RENDER = PROJECT / "bin" / "hybridRender"
 SIZE = (320, 240)
 
 
-def png_size(path):
-    """Width and height from a PNG's signature and IHDR chunk."""
-    data = Path(path).read_bytes()
-    assert data[:8] == b"\x89PNG\r\n\x1a\n", f"{path} is not a PNG"
-    assert data[12:16] == b"IHDR"
-    return struct.unpack(">II", data[16:24])
+
 
 
 @pytest.fixture(scope="module")

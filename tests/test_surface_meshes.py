@@ -19,9 +19,8 @@ import meshio
 import numpy as np
 import pytest
 
-from conftest import read_ledger, run
+from conftest import NUMBER, mesh_checks, read_ledger, run
 from hybridcases.surface import FOAM_HEADER, POOL_TOP, make_dual_box
-from test_surface import NUMBER, mesh_checks
 
 
 @pytest.fixture(scope="module")

@@ -20,9 +20,10 @@ import meshio
 import numpy as np
 import pytest
 
-from conftest import run
+from conftest import (
+    CENTRE, RADIUS, measure, mesh_checks, run,
+)
 from hybridcases.surface import FOAM_HEADER, make_cube
-from test_surface import CENTRE, RADIUS, cubes, measure, mesh_checks  # noqa: F401
 
 NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
 

@@ -15,9 +15,7 @@ import meshio
 import numpy as np
 import pytest
 
-from conftest import TUTORIALS, read_ledger, run
-from test_surface import mesh_checks
-from test_surface_fo import png_size
+from conftest import TUTORIALS, mesh_checks, png_size, read_ledger, run
 
 # The whole module is slow (./Alltest --all runs it): surfaces of tutorial runs
 pytestmark = pytest.mark.slow

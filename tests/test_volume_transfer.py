@@ -15,8 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import run
-from test_parallel import mpirun, write_decompose_dict
+from conftest import mpirun, run, write_decompose_dict
 
 CASE = (Path(__file__).resolve().parent / "unit" / "Test-volumeTransfer"
         / "case")
