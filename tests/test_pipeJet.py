@@ -43,7 +43,8 @@ def jet(tmp_path_factory):
     sol = FoamCase(case).fv_solution
     sol["solvers"]['"alpha.water.*"']["tolerance"] = 1e-14
     sol["solvers"]['"alpha.water.*"']["maxIter"] = 5000
-    run(["./Allrun", "-test"], case, log="log.Allrun", timeout=600)
+    run(["./Allrun", "-test", "-render"], case, log="log.Allrun",
+        timeout=600)
     return case
 
 

@@ -310,11 +310,11 @@ def test_errors_name_the_file(tmp_path):
 
 @pytest.mark.slow
 def test_sphereSplash_tutorial(tmp_path):
-    """The tutorial's -test run ends with frames that show the sphere
-    (in the air in the first frame), the splash out of the liquid,
+    """The tutorial's -test -render run ends with frames that show the
+    sphere (in the air in the first frame), the splash out of the liquid,
     frames/sphereSplash.mp4, the exports and the ParaView files."""
     case = copy_tutorial("sphereSplash", tmp_path)
-    run(["./Allrun", "-test"], cwd=case, log="log.Allrun.test")
+    run(["./Allrun", "-test", "-render"], cwd=case, log="log.Allrun.test")
     frames = sorted((case / "frames").glob("frame_*.png"))
     times = sorted(p.name for p in (case / "postProcessing" /
                                     "hybridSurface").iterdir() if p.is_dir())

@@ -35,14 +35,16 @@ SCENES = {
 
 @pytest.fixture(scope="module", params=sorted(SCENES))
 def scene(request, tmp_path_factory):
-    """The tutorial run by ./Allrun -test with alpha converged to 1e-14."""
+    """The tutorial run by ./Allrun -test -render (test_closed_surfaces
+    counts the frames) with alpha converged to 1e-14."""
     name = request.param
     case = copy_tutorial(name, tmp_path_factory.mktemp(name))
     shutil.rmtree(case / "0", ignore_errors=True)
     sol = FoamCase(case).fv_solution
     sol["solvers"]['"alpha.water.*"']["tolerance"] = 1e-14
     sol["solvers"]['"alpha.water.*"']["maxIter"] = 5000
-    run(["./Allrun", "-test"], case, log="log.Allrun", timeout=900)
+    run(["./Allrun", "-test", "-render"], case, log="log.Allrun",
+        timeout=900)
     return name, case
 
 

@@ -113,6 +113,10 @@ def test_damBreak_dash_parallel(tmp_path):
     counts = particle_counts(case)
     assert [t for t, _ in counts] == pytest.approx([0, 0.05, 0.1])
     assert all(n == 0 for _, n in counts)
+    # a -test run renders only when asked (-render): surfaces, no frames
+    assert (case / "postProcessing" / "hybridSurface").is_dir()
+    assert not (case / "frames").exists()
+    assert not (case / "log.hybridRender").exists()
 
 
 def test_allclean_removes_the_run_settings(tmp_path):
