@@ -46,7 +46,7 @@ Usage
 #include "unitChecks.H"
 #include "sphCloud.H"
 #include "absorptionModel.H"
-#include "alphaTransfer.H"
+#include "absorbAndApply.H"
 #include "alphaThreshold.H"
 
 using namespace Foam;
@@ -104,24 +104,6 @@ label countAirborne(const sphCloud& cloud)
     return returnReduce(n, sumOp<label>());
 }
 
-
-//- Absorb, and apply the volume that comes back to alpha as sphCoupling
-//  does (absorb() itself leaves alpha as it is)
-label absorbAndApply
-(
-    absorptionModel& model,
-    sphCloud& cloud,
-    volScalarField& alpha,
-    const scalar dt,
-    scalarField& dV,
-    vectorField& dM
-)
-{
-    const label n = model.absorb(cloud, alpha, dt, dV, dM);
-    alphaTransfer::add(alpha, dV);
-    alpha.correctBoundaryConditions();
-    return n;
-}
 
 } // End anonymous namespace
 

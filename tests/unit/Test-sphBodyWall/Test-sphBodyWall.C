@@ -50,7 +50,7 @@ Usage
 #include "sphCloud.H"
 #include "seedingModel.H"
 #include "absorptionModel.H"
-#include "alphaTransfer.H"
+#include "absorbAndApply.H"
 #include "rigidBody.H"
 #include "Random.H"
 
@@ -115,24 +115,6 @@ label countInside(const sphCloud& cloud, const rigidBody& body, scalar& dMin)
     return returnReduce(n, sumOp<label>());
 }
 
-
-//- Absorb, and apply the volume that comes back to alpha as sphCoupling
-//  does (absorb() itself leaves alpha as it is)
-label absorbAndApply
-(
-    absorptionModel& model,
-    sphCloud& cloud,
-    volScalarField& alpha,
-    const scalar dt,
-    scalarField& dV,
-    vectorField& dM
-)
-{
-    const label n = model.absorb(cloud, alpha, dt, dV, dM);
-    alphaTransfer::add(alpha, dV);
-    alpha.correctBoundaryConditions();
-    return n;
-}
 
 } // End anonymous namespace
 
