@@ -86,11 +86,11 @@ void Foam::sphCloud::readProperties()
 }
 
 
-Foam::IOobject Foam::sphCloud::outflowIO() const
+Foam::IOobject Foam::sphCloud::uniformIO(const word& file) const
 {
     return IOobject
     (
-        "outflow",
+        file,
         time().timeName(),
         "uniform"/cloud::prefix/name(),
         db(),
@@ -103,7 +103,7 @@ Foam::IOobject Foam::sphCloud::outflowIO() const
 
 void Foam::sphCloud::readOutflow()
 {
-    IOobject io(outflowIO());
+    IOobject io(uniformIO("outflow"));
 
     if (io.typeHeaderOk<IOdictionary>(true))
     {
@@ -114,24 +114,9 @@ void Foam::sphCloud::readOutflow()
 }
 
 
-Foam::IOobject Foam::sphCloud::bodyImpulseIO() const
-{
-    return IOobject
-    (
-        "bodyImpulse",
-        time().timeName(),
-        "uniform"/cloud::prefix/name(),
-        db(),
-        IOobject::READ_IF_PRESENT,
-        IOobject::NO_WRITE,
-        false
-    );
-}
-
-
 void Foam::sphCloud::readBodyImpulses()
 {
-    IOobject io(bodyImpulseIO());
+    IOobject io(uniformIO("bodyImpulse"));
     if (io.typeHeaderOk<IOdictionary>(true))
     {
         const IOdictionary dict(io);
@@ -506,7 +491,7 @@ void Foam::sphCloud::writeFields() const
     // at full precision whatever controlDict's writePrecision (a restart
     // continues the sums from them).  Not read first: a file left there by
     // an earlier run over the same times must not survive in it.
-    IOobject io(outflowIO());
+    IOobject io(uniformIO("outflow"));
     io.readOpt() = IOobject::NO_READ;
     IOdictionary dict(io);
     dict.set("volume", outflowVolume_);
@@ -522,7 +507,7 @@ void Foam::sphCloud::writeFields() const
 
     if (active_ && bodyInteraction_->active())
     {
-        IOobject bio(bodyImpulseIO());
+        IOobject bio(uniformIO("bodyImpulse"));
         bio.readOpt() = IOobject::NO_READ;
         IOdictionary impulses(bio);
         bodyInteraction_->writeImpulses(impulses);

@@ -179,15 +179,13 @@ class sphCloud
         //- Read and check the entries
         void readProperties();
 
-        //- The outflow totals \<time\>/uniform/lagrangian/\<name\>/outflow
-        //  at the current time (not registered)
-        IOobject outflowIO() const;
+        //- The cloud's state file \<time\>/uniform/lagrangian/\<name\>/
+        //  \<file\> at the current time (not registered): "outflow" (the
+        //  outflow totals), "bodyImpulse" (the bodies' unused impulses)
+        IOobject uniformIO(const word& file) const;
 
         //- Read the outflow totals of the current time, if written
         void readOutflow();
-
-        //- The bodies' received, unused impulses at the current time
-        IOobject bodyImpulseIO() const;
 
         //- On a restart: give the bodies their impulses back
         void readBodyImpulses();
