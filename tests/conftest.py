@@ -6,6 +6,7 @@ The suite runs with the project environment set (``./Alltest`` sources
 """
 
 import hashlib
+import importlib.util
 import os
 import re
 import shutil
@@ -248,3 +249,13 @@ def mesh_checks(points, triangles):
     volume = np.einsum("ij,ij->i", a, np.cross(b, c)).sum() / 6.0
     area = 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1).sum()
     return bad, volume, area
+
+
+def bench_study3d():
+    """bench/splashStudy/study3d.py as a module (its 3D splash case
+    builder, make_case)."""
+    path = PROJECT / "bench" / "splashStudy" / "study3d.py"
+    spec = importlib.util.spec_from_file_location("study3d", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module

@@ -11,6 +11,8 @@ from pathlib import Path
 
 import pytest
 
+from conftest import bench_study3d
+
 PROJECT = Path(__file__).resolve().parents[1]
 SCRIPTS = sorted(p for p in (PROJECT / "bench").rglob("*.py")
                  if p.name != "benchlib.py"
@@ -31,18 +33,10 @@ def test_help(script):
     assert "usage" in done.stdout
 
 
-def _study3d():
-    spec = importlib.util.spec_from_file_location(
-        "study3d", PROJECT / "bench" / "splashStudy" / "study3d.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 @pytest.mark.parametrize("solver", ["interFoam", "hybridInterFoam",
                                     "interIsoFoam", "interFoamAMR"])
 def test_study3d_builds_its_cases(tmp_path, solver):
-    study = _study3d()
+    study = bench_study3d()
     cloud = PROJECT / "etc" / "caseDicts" / "sphCloudProperties"
     case = study.make_case(tmp_path, 8, solver, 0.01, 0.005,
                            cloud if solver == "hybridInterFoam" else None)

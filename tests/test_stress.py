@@ -5,7 +5,9 @@ NaN or Inf, with alpha in [0, 1] to 1e-6, the ledger's drift below 1e-10,
 a bounded particle count and no particle outside the domain."""
 
 import pytest
+from foamlib import FoamFile
 
+from conftest import bench_study3d, read_ledger, run
 from hybridcases.splash import make_splash, run_and_check
 
 # At maxCo = maxAlphaCo = 1 MULES alone leaves alpha beyond 1e-6 (measured:
@@ -39,17 +41,6 @@ def test_splash_is_stable(tmp_path, speed, gamma, max_co, spacing):
     assert r["outside"] == 0, r
 
 
-def _study3d():
-    import importlib.util
-    from pathlib import Path
-    path = Path(__file__).resolve().parents[1] / "bench" / "splashStudy" \
-        / "study3d.py"
-    spec = importlib.util.spec_from_file_location("study3d", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 @pytest.mark.slow
 def test_inelastic_walls_do_not_stall_the_tracking(tmp_path):
     """restitution 0: spray that lands on the walls keeps no velocity into
@@ -59,10 +50,7 @@ def test_inelastic_walls_do_not_stall_the_tracking(tmp_path):
     (a particle on a wall hit it again and again without moving, 5 min of
     CPU without a step); now it ends in about 11 s, the particles that
     stall end their move where they are, and the ledger closes."""
-    from conftest import read_ledger, run
-    from foamlib import FoamFile
-
-    study3d = _study3d()
+    study3d = bench_study3d()
     case = study3d.make_case(tmp_path, 24, "hybridInterFoam", 0.15, 0.05)
     defaults = study3d.s2.PROJECT / "etc" / "caseDicts" / \
         "sphCloudProperties"
