@@ -83,3 +83,40 @@ def test_particles_keep_the_crown(tmp_path):
     assert top_hyb < 0.5 * top_base
     # The bulk: no more than a small margin further from the reference
     assert above_hyb < above_base + 0.02
+
+
+def test_mass_measures_count_smeared_liquid():
+    """The threshold-free measures see liquid that the grid has smeared
+    below 0.5, which the thresholded reach and highest point drop; the
+    visible part is the liquid in F >= 0.5 only."""
+    n = study.LATTICE
+    F = np.zeros((3 * n // 2, n))
+    d = study.WIDTH / n
+    yc = (np.arange(3 * n // 2) + 0.5) * d
+    xc = (np.arange(n) + 0.5) * d
+    F[yc < study.POOL] = 1
+    # A resolved crown next to the axis, a smeared sheet (F 0.3) beyond it,
+    # both well above the band
+    band = study.LEVEL + 2 * study.SPLASH_ABOVE
+    crown = (np.abs(xc - study.CENTRE[0]) < 0.03)[None, :] \
+        & ((yc > band) & (yc < band + 0.01))[:, None]
+    sheet = ((np.abs(xc - study.CENTRE[0]) > 0.06)
+             & (np.abs(xc - study.CENTRE[0]) < 0.08))[None, :] \
+        & ((yc > band) & (yc < band + 0.03))[:, None]
+    F[crown] = 1
+    F[sheet] = 0.3
+    above, top, reach, _ = study.measures(F)
+    mass = study.mass_measures(F)
+    assert reach == pytest.approx(0.03, abs=d)
+    assert top == pytest.approx(band + 0.01, abs=d)
+    # The sheet holds 0.3 * 0.04 * 0.03 = 3.6e-4 m^2, far more than the
+    # one per cent of the ball's area (1.3e-5 m^2) the limits leave out
+    assert mass["reach_mass"] == pytest.approx(0.08, abs=2 * d)
+    assert mass["top_mass"] == pytest.approx(band + 0.03, abs=2 * d)
+    area = lambda m: float(m.sum()) * d * d  # noqa: E731
+    assert mass["visible"] == pytest.approx(area(crown), rel=1e-9)
+    assert mass["splash"] == pytest.approx(
+        area(crown) + 0.3 * area(sheet), rel=1e-9)
+    assert mass["coarse"].shape == (3 * study.COARSE // 2, study.COARSE)
+    assert mass["coarse"].sum() * (study.WIDTH / study.COARSE)**2 == \
+        pytest.approx(F.sum() * d * d, rel=1e-12)

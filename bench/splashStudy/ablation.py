@@ -24,7 +24,6 @@ import sys
 import tempfile
 from pathlib import Path
 
-import numpy as np
 from foamlib import FoamCase
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -43,20 +42,6 @@ def control_settings(cloud):
                 key, value = item.split()
                 out[key] = float(value)
     return out
-
-
-def errors(series, masks, ref_s, ref_m):
-    d = study.WIDTH / study.LATTICE
-    return {
-        "above": float(np.mean(np.abs(series[:, 1] - ref_s[:, 1])))
-        / study.AREA,
-        "top": float(np.mean(np.abs(series[:, 2] - ref_s[:, 2])))
-        / study.RADIUS,
-        "reach": float(np.mean(np.abs(series[:, 3] - ref_s[:, 3])))
-        / study.RADIUS,
-        "symdiff": float(np.mean((masks ^ ref_m).sum(axis=(1, 2))))
-        * d * d / study.AREA,
-    }
 
 
 def run_variant(cloud, n, end_time, write_interval, build):
@@ -78,10 +63,7 @@ def run_variant(cloud, n, end_time, write_interval, build):
             r"^Cloud sphCloud: .* seeded = (\d+)", log, flags=re.M))
         drift = re.findall(r"drift\s+(\S+)", log)
         data = study.post_process(case, "hybridInterFoam", n)
-    times = sorted(data)
-    series = np.array([[t] + list(data[t][:3]) for t in times])
-    masks = np.array([data[t][3] for t in times])
-    return series, masks, {
+    return study.arrays(data), {
         "steps": steps, "cpu_s": cpu, "particles_max": max(counts or [0]),
         "seeded": seeded, "drift": float(drift[-1]) if drift else 0.0}
 
@@ -102,12 +84,11 @@ def main():
     opts = parser.parse_args()
     results = opts.results.resolve()
     results.mkdir(parents=True, exist_ok=True)
-    ref_s, ref_m = study.load(opts.reference_results, "interFoam",
-                              opts.reference)
+    ref = study.load(opts.reference_results, "interFoam", opts.reference)
     rows = []
     for solver, n in (("interFoam", opts.base),
                       ("interFoam", 2 * opts.base)):
-        s, m = study.load(opts.reference_results, solver, n)
+        run = study.load(opts.reference_results, solver, n)
         run_row = next(r for r in csv.DictReader(open(
             opts.reference_results / "runs.csv"))
             if r["solver"] == solver and int(r["nx"]) == n)
@@ -115,16 +96,16 @@ def main():
                      "steps": run_row["time_steps"],
                      "cpu_s": float(run_row["cpu_s"]), "particles_max": 0,
                      "seeded": 0, "drift": "",
-                     **errors(s, m, ref_s, ref_m)})
+                     **study.errors(*run, *ref)})
     with tempfile.TemporaryDirectory(prefix="ablationBuild") as bdir:
         build = study.benchlib.snapshot(study.SOLVERS["hybridInterFoam"],
                                         Path(bdir) / "hybrid")
         for cloud in opts.variants:
-            series, masks, info = run_variant(
+            run, info = run_variant(
                 cloud.resolve(), opts.base, opts.end_time,
                 opts.write_interval, build)
             rows.append({"variant": cloud.stem, **info,
-                         **errors(series, masks, ref_s, ref_m)})
+                         **study.errors(*run, *ref)})
             print(rows[-1], flush=True)
     with open(results / "ablation.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[-1]))
@@ -132,18 +113,19 @@ def main():
         for r in rows:
             w.writerow({k: (f"{v:.4g}" if isinstance(v, float) else v)
                         for k, v in r.items()})
+    keys = [k for k in study.MEASURES + study.MASS_MEASURES if k in rows[-1]]
     lines = [f"Base grid {opts.base} x {3 * opts.base // 2}, reference "
              f"interFoam {opts.reference} x {3 * opts.reference // 2}; "
              "errors as in run.py (time means, / A or / r).", "",
              "| variant | steps | CPU s | particles max | seeded | drift "
-             "| above / A | top / r | reach / r | sym. diff. / A |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+             + "".join(f"| {study.HEADS[k]} " for k in keys) + "|",
+             "|---|---:|---:|---:|---:|---:" + "|---:" * len(keys) + "|"]
     for r in rows:
         drift = f"{r['drift']:.1e}" if r["drift"] != "" else ""
         lines.append(
             f"| {r['variant']} | {r['steps']} | {float(r['cpu_s']):.1f} "
             f"| {r['particles_max']} | {r['seeded']} | {drift} "
-            + " ".join(f"| {r[k]:.3f}" for k in study.MEASURES) + " |")
+            + " ".join(f"| {r[k]:.3f}" for k in keys) + " |")
     (results / "ablation.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 

@@ -54,11 +54,22 @@ from hybridcases.ball import (  # noqa: E402,F401
 )
 
 PROJECT = Path(__file__).resolve().parents[2]
+# The ball's top passes below LEVEL + SPLASH_ABOVE: later liquid there is
+# splash
+SPLASH_FROM = (CENTRE[1] + RADIUS - LEVEL - SPLASH_ABOVE) / SPEED
 SOLVERS = {
     "interFoam": Path("/usr/bin/interFoam"),
     "hybridInterFoam": PROJECT / "build" / "bin" / "hybridInterFoam",
 }
 MEASURES = ("above", "top", "reach", "symdiff")
+# Threshold-free measures (ball.mass_measures): smeared liquid counts
+MASS_MEASURES = ("top_mass", "reach_mass", "l1_coarse", "visible_share")
+HEADS = {"above": "above / A", "top": "top / r", "reach": "reach / r",
+         "symdiff": "sym. diff. / A", "top_mass": "top (mass) / r",
+         "reach_mass": "reach (mass) / r", "l1_coarse": "L1 coarse / A",
+         "visible_share": "visible share"}
+SERIES = ["t", "above_m2", "top_m", "reach_m", "splash_m2", "visible_m2",
+          "top_mass_m", "reach_mass_m"]
 
 RUN_FIELDS = [
     "solver", "nx", "ny", "cells", "time_steps", "wall_s", "cpu_s",
@@ -91,23 +102,22 @@ def mask_path(results, solver, nx):
 
 
 def save(results, solver, nx, data):
-    times = sorted(data)
+    series, masks, coarse = arrays(data)
     with open(series_path(results, solver, nx), "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["t", "above_m2", "top_m", "reach_m"])
-        for t in times:
-            w.writerow([f"{t:.6g}"] + [f"{v:.6g}" for v in data[t][:3]])
+        w.writerow(SERIES)
+        for row in series:
+            w.writerow([f"{v:.6g}" for v in row])
     (results / "masks").mkdir(exist_ok=True)
     np.savez_compressed(mask_path(results, solver, nx),
-                        times=np.array(times),
-                        masks=np.array([data[t][3] for t in times]))
+                        times=series[:, 0], masks=masks, coarse=coarse)
 
 
 def load(results, solver, nx):
     s = np.loadtxt(series_path(results, solver, nx), delimiter=",",
                    skiprows=1, ndmin=2)
     m = np.load(mask_path(results, solver, nx))
-    return s, m["masks"]
+    return s, m["masks"], (m["coarse"] if "coarse" in m else None)
 
 
 def merge_runs(results, new_rows):
@@ -115,27 +125,69 @@ def merge_runs(results, new_rows):
                                RUN_FIELDS, SOLVERS)
 
 
+def arrays(data):
+    """(series, masks, coarse fractions) of post_process's data, laid out
+    as save writes them and load reads them."""
+    times = sorted(data)
+    series = np.array([[t] + list(data[t][:3])
+                       + [data[t][4][k] for k in
+                          ("splash", "visible", "top_mass", "reach_mass")]
+                       for t in times])
+    return series, np.array([data[t][3] for t in times]), \
+        np.array([data[t][4]["coarse"] for t in times])
+
+
+def errors(s, m, c, ref_s, ref_m, ref_c):
+    """A run's errors against the reference (arrays as load returns them):
+    time means of the differences, / A or / r; with the threshold-free
+    series also those and the visible share (higher is better)."""
+    d = WIDTH / LATTICE
+    out = {
+        "above": float(np.mean(np.abs(s[:, 1] - ref_s[:, 1]))) / AREA,
+        "top": float(np.mean(np.abs(s[:, 2] - ref_s[:, 2]))) / RADIUS,
+        "reach": float(np.mean(np.abs(s[:, 3] - ref_s[:, 3]))) / RADIUS,
+        "symdiff": float(np.mean((m ^ ref_m).sum(axis=(1, 2))))
+        * d * d / AREA,
+    }
+    if ref_s.shape[1] != len(SERIES) or ref_c is None:
+        return out
+    if s.shape[1] != len(SERIES) or c is None:
+        raise SystemExit("a run without the threshold-free measures "
+                         "against a reference with them: rerun it")
+    for k, col in (("top_mass", 6), ("reach_mass", 7)):
+        out[k] = float(np.mean(np.abs(s[:, col] - ref_s[:, col]))) / RADIUS
+    block = (WIDTH / c.shape[2])**2
+    out["l1_coarse"] = float(np.mean(
+        np.abs(c - ref_c).sum(axis=(1, 2)))) * block / AREA
+    # The share of the reference's splash (smeared liquid counted) that
+    # the run shows in F >= 0.5, over the times after the ball has passed
+    # below the band
+    after = s[:, 0] > SPLASH_FROM
+    out["visible_share"] = float(s[after, 5].sum() / ref_s[after, 4].sum())
+    return out
+
+
 def summarise(results, runs, nref):
     """Errors of every run against the reference (interFoam at nref):
     summary.csv and table.md."""
-    ref_s, ref_m = load(results, "interFoam", nref)
-    d = WIDTH / LATTICE
+    ref_s, ref_m, ref_c = load(results, "interFoam", nref)
+    # Results written before the threshold-free measures have 4 columns
+    mass = ref_s.shape[1] == len(SERIES) and ref_c is not None
     summary = []
     for r in runs:
         nx = int(r["nx"])
-        s, m = load(results, r["solver"], nx)
-        if s.shape != ref_s.shape or not np.allclose(s[:, 0], ref_s[:, 0]):
+        s, m, c = load(results, r["solver"], nx)
+        if s.shape[0] != ref_s.shape[0] or \
+                not np.allclose(s[:, 0], ref_s[:, 0]):
             raise SystemExit(f"{r['solver']} {nx}: written times differ "
                              "from the reference's")
+        if mass and (s.shape[1] != len(SERIES) or c is None):
+            raise SystemExit(f"{r['solver']} {nx}: no threshold-free "
+                             "measures (rerun it)")
         row = {k: r[k] for k in ("solver", "nx", "ny", "cells",
                                  "time_steps", "cpu_s", "wall_s",
                                  "particles_max")}
-        row["above"] = float(np.mean(np.abs(s[:, 1] - ref_s[:, 1]))) / AREA
-        row["top"] = float(np.mean(np.abs(s[:, 2] - ref_s[:, 2]))) / RADIUS
-        row["reach"] = float(np.mean(np.abs(s[:, 3] - ref_s[:, 3]))) \
-            / RADIUS
-        row["symdiff"] = float(np.mean(
-            (m ^ ref_m).sum(axis=(1, 2)))) * d * d / AREA
+        row.update(errors(s, m, c, ref_s, ref_m, ref_c))
         summary.append(row)
 
     with open(results / "summary.csv", "w", newline="") as f:
@@ -144,38 +196,48 @@ def summarise(results, runs, nref):
         for row in summary:
             w.writerow({k: (f"{v:.4f}" if isinstance(v, float) else v)
                         for k, v in row.items()})
+    keys = MEASURES + (MASS_MEASURES if mass else ())
     lines = [
         "| solver | grid | cells | steps | CPU s | wall s | particles max "
-        "| above / A | top / r | reach / r | sym. diff. / A |",
-        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        + "".join(f"| {HEADS[k]} " for k in keys) + "|",
+        "|---|---|---:|---:|---:|---:|---:" + "|---:" * len(keys) + "|",
     ]
     for row in summary:
         lines.append(
             f"| {row['solver']} | {row['nx']} x {row['ny']} | {row['cells']} "
             f"| {row['time_steps']} | {float(row['cpu_s']):.1f} "
             f"| {float(row['wall_s']):.1f} | {row['particles_max']} "
-            + " ".join(f"| {row[k]:.3f}" for k in MEASURES) + " |")
+            + " ".join(f"| {row[k]:.3f}" for k in keys) + " |")
     (results / "table.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
     return summary
 
 
 def target(summary, base, nref):
-    """The target of the study, measure by measure: hybrid on the base grid
-    against interFoam on the grid twice as fine."""
+    """The targets of the study, measure by measure: hybrid on the base
+    grid against interFoam on the grid twice as fine, and against interFoam
+    on the same grid (no regret)."""
     get = {(r["solver"], int(r["nx"])): r for r in summary}
-    hyb, fine = get.get(("hybridInterFoam", base)), \
-        get.get(("interFoam", 2 * base))
-    if hyb is None or fine is None:
+    hyb = get.get(("hybridInterFoam", base))
+    fine, same = get.get(("interFoam", 2 * base)), \
+        get.get(("interFoam", base))
+    if hyb is None or fine is None or same is None:
         return "target: runs missing"
     ratio = float(hyb["cpu_s"]) / float(fine["cpu_s"])
     lines = [f"hybrid {base} against interFoam {2 * base}: CPU ratio "
              f"{ratio:.3f} (target <= 0.25: "
              f"{'met' if ratio <= 0.25 else 'missed'})"]
-    for k in MEASURES:
-        ok = hyb[k] <= fine[k]
-        lines.append(f"  {k}: hybrid {hyb[k]:.3f}, interFoam {fine[k]:.3f}"
-                     f" ({'met' if ok else 'missed'})")
+    for label, other in ((f"interFoam {2 * base}", fine),
+                         (f"no regret, interFoam {base}", same)):
+        lines.append(f"against {label}:")
+        for k in MEASURES + MASS_MEASURES:
+            if k not in hyb:
+                continue
+            # visible_share: higher is better; the others are errors
+            ok = hyb[k] >= other[k] if k == "visible_share" \
+                else hyb[k] <= other[k]
+            lines.append(f"  {k}: hybrid {hyb[k]:.3f}, interFoam "
+                         f"{other[k]:.3f} ({'met' if ok else 'missed'})")
     return "\n".join(lines)
 
 
@@ -215,7 +277,7 @@ def plot(results, summary, nref):
                                "highest liquid point (m)",
                                "splash reach (m)")):
         for r in summary:
-            s, _ = load(results, r["solver"], int(r["nx"]))
+            s = load(results, r["solver"], int(r["nx"]))[0]
             style = "-" if r["solver"] == "hybridInterFoam" else "--"
             lw = 2 if int(r["nx"]) == nref else 1
             ax.plot(s[:, 0], s[:, col], style, lw=lw,
