@@ -275,6 +275,45 @@ def measures(F):
     return above, top, reach, liquid
 
 
+MASS_SHARE = s2.MASS_SHARE if hasattr(s2, "MASS_SHARE") else 0.01
+BASE = 32                                   # the base grid's cells across
+MASS_KEYS = ("splash", "visible", "top_mass", "reach_mass")
+
+
+def mass_measures(F):
+    """Threshold-free measures, as the 2D study's (hybridcases.ball
+    mass_measures): smeared liquid counts.  The splash (liquid volume
+    above LEVEL + r/2) and its part in F >= 0.5, the height above which
+    and the horizontal distance from the ball's axis beyond which (among
+    the splash) MASS_SHARE of the ball's volume lies, and F averaged on
+    the base grid's cells."""
+    d = WIDTH / REF
+    nz, ny, nx = F.shape
+    yc = (np.arange(ny) + 0.5) * d
+    xc = (np.arange(nx) + 0.5) * d
+    limit = MASS_SHARE * VOLUME / d**3
+    band = yc > LEVEL + 0.5 * RADIUS
+    splash = F[:, band, :]
+
+    def beyond(values, weights):
+        order = np.argsort(-values.ravel(), kind="stable")
+        cum = np.cumsum(weights.ravel()[order])
+        if not len(order) or cum[-1] <= limit:
+            return 0.0
+        k = int(np.searchsorted(cum, limit))
+        return float(values.ravel()[order][min(k, len(order) - 1)])
+
+    top = beyond(yc + 0.5 * d, F.sum(axis=(0, 2)))
+    radius = np.hypot(xc[None, :] - CENTRE[0], xc[:, None] - CENTRE[2])
+    reach = beyond(radius, splash.sum(axis=1))
+    k = REF // BASE
+    coarse = F.reshape(nz // k, k, ny // k, k, nx // k, k).mean(
+        axis=(1, 3, 5))
+    return {"splash": float(splash.sum() * d**3),
+            "visible": float(splash[splash >= 0.5].sum() * d**3),
+            "top_mass": top, "reach_mass": reach, "coarse": coarse}
+
+
 def run_one(solver, n, opts, build, results, commit):
     """Run one competitor and measure it: (series {t: measures}, row)."""
     with tempfile.TemporaryDirectory(prefix="splash3d") as tmp:
@@ -303,7 +342,7 @@ def run_one(solver, n, opts, build, results, commit):
                 if (case / step.name / "lagrangian").is_dir():
                     pts, vol = s2.read_particles(case, step.name)
                 F = lattice(alpha, n, pts, vol)
-            series[round(step.time, 9)] = measures(F)
+            series[round(step.time, 9)] = measures(F) + (mass_measures(F),)
     row = {
         "solver": solver, "grid": f"{n} x {3 * n // 2} x {n}",
         "cells": 3 * n**3 // 2, "steps": steps,
@@ -324,7 +363,10 @@ def save_cache(results, solver, n, series, row):
     np.savez_compressed(
         results / "cache" / f"{solver}_{n}.npz", times=np.array(times),
         values=np.array([series[t][:3] for t in times]),
-        masks=np.array([series[t][3] for t in times]))
+        masks=np.array([series[t][3] for t in times]),
+        mass=np.array([[series[t][4][k] for k in MASS_KEYS]
+                       for t in times]),
+        coarse=np.array([series[t][4]["coarse"] for t in times]))
     (results / "cache" / f"{solver}_{n}.json").write_text(json.dumps(row))
 
 
@@ -333,8 +375,16 @@ def load_cache(results, solver, n):
     if not npz.exists():
         return None
     c = np.load(npz)
-    series = {float(t): tuple(v) + (m,) for t, v, m in
-              zip(c["times"], c["values"], c["masks"])}
+    if "mass" in c:
+        series = {float(t): tuple(v) + (m, dict(zip(MASS_KEYS, w),
+                                                coarse=co))
+                  for t, v, m, w, co in zip(c["times"], c["values"],
+                                            c["masks"], c["mass"],
+                                            c["coarse"])}
+    else:
+        # Cached before the threshold-free measures
+        series = {float(t): tuple(v) + (m,) for t, v, m in
+                  zip(c["times"], c["values"], c["masks"])}
     row = json.loads((results / "cache" / f"{solver}_{n}.json").read_text())
     return series, row
 
@@ -390,6 +440,10 @@ def main():
 
     ref = data[("interFoam", REF)]
     times = sorted(ref)
+    mass = all(len(series[t]) > 4 for series in data.values()
+               for t in times)
+    # The ball's top passes below the band: later liquid there is splash
+    splash_from = (CENTRE[1] + RADIUS - LEVEL - 0.5 * RADIUS) / SPEED
     d3 = (WIDTH / REF)**3
     with open(results / "series.csv", "w", newline="") as f:
         w = csv.writer(f)
@@ -407,6 +461,19 @@ def main():
                                 for t in times]) / RADIUS
         r["symdiff/V"] = np.mean([(series[t][3] ^ ref[t][3]).sum() * d3
                                   for t in times]) / VOLUME
+        if mass:
+            for k in ("top_mass", "reach_mass"):
+                r[f"{k}/r"] = np.mean([abs(series[t][4][k] - ref[t][4][k])
+                                       for t in times]) / RADIUS
+            block = (WIDTH / BASE)**3
+            r["l1_coarse/V"] = np.mean([
+                np.abs(series[t][4]["coarse"] - ref[t][4]["coarse"]).sum()
+                * block for t in times]) / VOLUME
+            after = [t for t in times if t > splash_from]
+            total = sum(ref[t][4]["splash"] for t in after)
+            r["visible_share"] = sum(series[t][4]["visible"]
+                                     for t in after) / total \
+                if total > 0 else float("nan")
     with open(results / "runs.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
@@ -422,6 +489,17 @@ def main():
             f"| {r['cpu_s']} | {r['particles_max']} | {r['above/V']:.3f} "
             f"| {r['top/r']:.3f} | {r['reach/r']:.3f} "
             f"| {r['symdiff/V']:.3f} |")
+    if mass:
+        keys = ("top_mass/r", "reach_mass/r", "l1_coarse/V",
+                "visible_share")
+        lines += ["", "Threshold-free measures (smeared liquid counts; the "
+                  "visible share is the share of the reference's splash "
+                  "a run shows in F >= 0.5, higher is better):", "",
+                  "| solver | grid | " + " | ".join(keys) + " |",
+                  "|---|---|" + "---:|" * len(keys)]
+        for r in rows:
+            lines.append(f"| {r['solver']} | {r['grid']} | "
+                         + " | ".join(f"{r[k]:.3f}" for k in keys) + " |")
     end = times[-1]
     lines += ["", f"Liquid above the level at the end ({end} s) as a share "
               "of the reference's:"]
