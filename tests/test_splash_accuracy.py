@@ -110,9 +110,19 @@ def test_mass_measures_count_smeared_liquid():
     assert reach == pytest.approx(0.03, abs=d)
     assert top == pytest.approx(band + 0.01, abs=d)
     # The sheet holds 0.3 * 0.04 * 0.03 = 3.6e-4 m^2, far more than the
-    # one per cent of the ball's area (1.3e-5 m^2) the limits leave out
-    assert mass["reach_mass"] == pytest.approx(0.08, abs=2 * d)
-    assert mass["top_mass"] == pytest.approx(band + 0.03, abs=2 * d)
+    # one and five per cent of the ball's area (1.3e-5 and 6.3e-5 m^2) the
+    # limits leave out
+    # (the limits lie inside the sheet by the share over the sheet's
+    # liquid per unit distance: 0.3 * 0.03 * 2 sides outwards, 0.3 * 0.04
+    # downwards)
+    for share in study.MASS_SHARES:
+        tag = f"{round(100 * share)}"
+        inwards = share * study.AREA / (0.3 * 0.03 * 2)
+        downwards = share * study.AREA / (0.3 * 0.04)
+        assert mass["reach_mass" + tag] == pytest.approx(0.08 - inwards,
+                                                         abs=2 * d)
+        assert mass["top_mass" + tag] == pytest.approx(
+            band + 0.03 - downwards, abs=2 * d)
     area = lambda m: float(m.sum()) * d * d  # noqa: E731
     assert mass["visible"] == pytest.approx(area(crown), rel=1e-9)
     assert mass["splash"] == pytest.approx(

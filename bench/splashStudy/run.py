@@ -48,7 +48,8 @@ import benchlib  # noqa: E402
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 from hybridcases.ball import (  # noqa: E402,F401
     AREA, BASE_CASE, CENTRE, DEPTH, H_OVER_SPACING, HEIGHT, LATTICE, LEVEL,
-    POOL, RADIUS, SPACING, SPEED, SPLASH_ABOVE, WIDTH, fractions, lattice,
+    MASS_SHARES, POOL, RADIUS, SPACING, SPEED, SPLASH_ABOVE,
+    WIDTH, fractions, lattice,
     make_case, measures, post_process, read_particles, scale_cloud,
     set_field,
 )
@@ -63,13 +64,17 @@ SOLVERS = {
 }
 MEASURES = ("above", "top", "reach", "symdiff")
 # Threshold-free measures (ball.mass_measures): smeared liquid counts
-MASS_MEASURES = ("top_mass", "reach_mass", "l1_coarse", "visible_share")
+MASS_KEYS = ("splash", "visible", "top_mass1", "reach_mass1",
+             "top_mass5", "reach_mass5")
+MASS_MEASURES = ("top_mass1", "reach_mass1", "top_mass5", "reach_mass5",
+                 "l1_coarse", "visible_share")
 HEADS = {"above": "above / A", "top": "top / r", "reach": "reach / r",
-         "symdiff": "sym. diff. / A", "top_mass": "top (mass) / r",
-         "reach_mass": "reach (mass) / r", "l1_coarse": "L1 coarse / A",
+         "symdiff": "sym. diff. / A", "top_mass1": "top (1 %) / r",
+         "reach_mass1": "reach (1 %) / r", "top_mass5": "top (5 %) / r",
+         "reach_mass5": "reach (5 %) / r", "l1_coarse": "L1 coarse / A",
          "visible_share": "visible share"}
 SERIES = ["t", "above_m2", "top_m", "reach_m", "splash_m2", "visible_m2",
-          "top_mass_m", "reach_mass_m"]
+          "top_mass1_m", "reach_mass1_m", "top_mass5_m", "reach_mass5_m"]
 
 RUN_FIELDS = [
     "solver", "nx", "ny", "cells", "time_steps", "wall_s", "cpu_s",
@@ -130,8 +135,7 @@ def arrays(data):
     as save writes them and load reads them."""
     times = sorted(data)
     series = np.array([[t] + list(data[t][:3])
-                       + [data[t][4][k] for k in
-                          ("splash", "visible", "top_mass", "reach_mass")]
+                       + [data[t][4][k] for k in MASS_KEYS]
                        for t in times])
     return series, np.array([data[t][3] for t in times]), \
         np.array([data[t][4]["coarse"] for t in times])
@@ -154,7 +158,7 @@ def errors(s, m, c, ref_s, ref_m, ref_c):
     if s.shape[1] != len(SERIES) or c is None:
         raise SystemExit("a run without the threshold-free measures "
                          "against a reference with them: rerun it")
-    for k, col in (("top_mass", 6), ("reach_mass", 7)):
+    for col, k in enumerate(MASS_KEYS[2:], start=6):
         out[k] = float(np.mean(np.abs(s[:, col] - ref_s[:, col]))) / RADIUS
     block = (WIDTH / c.shape[2])**2
     out["l1_coarse"] = float(np.mean(

@@ -275,9 +275,8 @@ def measures(F):
     return above, top, reach, liquid
 
 
-MASS_SHARE = s2.MASS_SHARE if hasattr(s2, "MASS_SHARE") else 0.01
 BASE = 32                                   # the base grid's cells across
-MASS_KEYS = ("splash", "visible", "top_mass", "reach_mass")
+MASS_KEYS = s2.MASS_KEYS
 
 
 def mass_measures(F):
@@ -285,17 +284,16 @@ def mass_measures(F):
     mass_measures): smeared liquid counts.  The splash (liquid volume
     above LEVEL + r/2) and its part in F >= 0.5, the height above which
     and the horizontal distance from the ball's axis beyond which (among
-    the splash) MASS_SHARE of the ball's volume lies, and F averaged on
-    the base grid's cells."""
+    the splash) 1 and 5 per cent of the ball's volume lie, and F averaged
+    on the base grid's cells."""
     d = WIDTH / REF
     nz, ny, nx = F.shape
     yc = (np.arange(ny) + 0.5) * d
     xc = (np.arange(nx) + 0.5) * d
-    limit = MASS_SHARE * VOLUME / d**3
     band = yc > LEVEL + 0.5 * RADIUS
     splash = F[:, band, :]
 
-    def beyond(values, weights):
+    def beyond(values, weights, limit):
         order = np.argsort(-values.ravel(), kind="stable")
         cum = np.cumsum(weights.ravel()[order])
         if not len(order) or cum[-1] <= limit:
@@ -303,15 +301,20 @@ def mass_measures(F):
         k = int(np.searchsorted(cum, limit))
         return float(values.ravel()[order][min(k, len(order) - 1)])
 
-    top = beyond(yc + 0.5 * d, F.sum(axis=(0, 2)))
+    rows = F.sum(axis=(0, 2))
     radius = np.hypot(xc[None, :] - CENTRE[0], xc[:, None] - CENTRE[2])
-    reach = beyond(radius, splash.sum(axis=1))
+    cols = splash.sum(axis=1)
     k = REF // BASE
-    coarse = F.reshape(nz // k, k, ny // k, k, nx // k, k).mean(
-        axis=(1, 3, 5))
-    return {"splash": float(splash.sum() * d**3),
-            "visible": float(splash[splash >= 0.5].sum() * d**3),
-            "top_mass": top, "reach_mass": reach, "coarse": coarse}
+    out = {"splash": float(splash.sum() * d**3),
+           "visible": float(splash[splash >= 0.5].sum() * d**3),
+           "coarse": F.reshape(nz // k, k, ny // k, k, nx // k, k).mean(
+               axis=(1, 3, 5))}
+    for share in s2.MASS_SHARES:
+        limit = share * VOLUME / d**3
+        tag = f"{round(100 * share)}"
+        out[f"top_mass{tag}"] = beyond(yc + 0.5 * d, rows, limit)
+        out[f"reach_mass{tag}"] = beyond(radius, cols, limit)
+    return out
 
 
 def run_one(solver, n, opts, build, results, commit):
@@ -462,7 +465,7 @@ def main():
         r["symdiff/V"] = np.mean([(series[t][3] ^ ref[t][3]).sum() * d3
                                   for t in times]) / VOLUME
         if mass:
-            for k in ("top_mass", "reach_mass"):
+            for k in MASS_KEYS[2:]:
                 r[f"{k}/r"] = np.mean([abs(series[t][4][k] - ref[t][4][k])
                                        for t in times]) / RADIUS
             block = (WIDTH / BASE)**3
@@ -490,8 +493,8 @@ def main():
             f"| {r['top/r']:.3f} | {r['reach/r']:.3f} "
             f"| {r['symdiff/V']:.3f} |")
     if mass:
-        keys = ("top_mass/r", "reach_mass/r", "l1_coarse/V",
-                "visible_share")
+        keys = tuple(f"{k}/r" for k in MASS_KEYS[2:]) + (
+            "l1_coarse/V", "visible_share")
         lines += ["", "Threshold-free measures (smeared liquid counts; the "
                   "visible share is the share of the reference's splash "
                   "a run shows in F >= 0.5, higher is better):", "",

@@ -172,7 +172,7 @@ def measures(F):
     return above, top, reach, liquid
 
 
-MASS_SHARE = 0.01                           # of AREA: mass-based limits
+MASS_SHARES = (0.01, 0.05)                  # of AREA: mass-based limits
 COARSE = 32                                 # blocks across: L1 distance
 
 
@@ -181,39 +181,41 @@ def mass_measures(F):
     which count smeared liquid (F < 0.5) as liquid: the splash (liquid
     volume per unit depth above LEVEL + SPLASH_ABOVE) and the part of it in
     F >= 0.5 (what an iso-surface at 0.5 shows), the height above which
-    and the distance from the axis beyond which (among the splash) lies
-    MASS_SHARE of the ball's area, and F averaged on COARSE blocks across
-    (the base grid's cells)."""
+    (top_massN) and the distance from the axis beyond which (among the
+    splash, reach_massN) lies N per cent of the ball's area, for each of
+    MASS_SHARES, and F averaged on COARSE blocks across (the base grid's
+    cells)."""
     nyref, nref = F.shape
     d = WIDTH / nref
     yc = (np.arange(nyref) + 0.5) * d
     xc = (np.arange(nref) + 0.5) * d
-    limit = MASS_SHARE * AREA / (d * d)
     band = yc > LEVEL + SPLASH_ABOVE
     splash = F[band]
 
-    def beyond(values, weights):
+    def beyond(values, weights, limit):
         """The value beyond which (from the top) weights sum to limit."""
+        if weights.sum() <= limit:
+            return 0.0
         order = np.argsort(-values, kind="stable")
         cum = np.cumsum(weights[order])
         k = int(np.searchsorted(cum, limit))
-        return float(values[order][min(k, len(order) - 1)]) \
-            if len(order) and cum[-1] > 0 else 0.0
+        return float(values[order][min(k, len(order) - 1)])
 
     rows = F.sum(axis=1)
-    top = beyond(yc + 0.5 * d, rows) if rows.sum() > limit else 0.0
     cols = splash.sum(axis=0)
-    reach = beyond(np.abs(xc - CENTRE[0]) + 0.5 * d, cols) \
-        if cols.sum() > limit else 0.0
     k = nref // COARSE
-    coarse = F.reshape(nyref // k, k, COARSE, k).mean(axis=(1, 3))
-    return {
+    out = {
         "splash": float(splash.sum() * d * d),
         "visible": float(splash[splash >= 0.5].sum() * d * d),
-        "top_mass": top,
-        "reach_mass": reach,
-        "coarse": coarse,
+        "coarse": F.reshape(nyref // k, k, COARSE, k).mean(axis=(1, 3)),
     }
+    for share in MASS_SHARES:
+        limit = share * AREA / (d * d)
+        tag = f"{round(100 * share)}"
+        out[f"top_mass{tag}"] = beyond(yc + 0.5 * d, rows, limit)
+        out[f"reach_mass{tag}"] = beyond(
+            np.abs(xc - CENTRE[0]) + 0.5 * d, cols, limit)
+    return out
 
 
 def post_process(case, solver, nx):
