@@ -294,6 +294,28 @@ def plot(results, summary, nref):
     fig.savefig(results / "series.png", dpi=80)
     plt.close(fig)
 
+    series = {(r["solver"], int(r["nx"])): load(results, r["solver"],
+                                                int(r["nx"]))[0]
+              for r in summary}
+    if any(s.shape[1] != len(SERIES) for s in series.values()):
+        return
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.2))
+    for ax, col, title in zip(axes, (4, 5, 9),
+                              ("splash, smeared liquid counted (m^2)",
+                               "splash in F >= 0.5 (m^2)",
+                               "reach, 5 % of the ball's liquid (m)")):
+        for (solver, nx), s in series.items():
+            style = "-" if solver == "hybridInterFoam" else "--"
+            ax.plot(s[:, 0], s[:, col], style, lw=2 if nx == nref else 1,
+                    label=f"{solver} {nx}")
+        ax.set_xlabel("t (s)")
+        ax.set_title(title, fontsize=9)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(results / "series_mass.png", dpi=80)
+    plt.close(fig)
+
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
