@@ -1,0 +1,230 @@
+"""What a user opens and sees (issue 13): bin/hybridParaView's state in
+ParaView, on a real run of the
+sphereSplash tutorial (./Allrun -test -render: 1.2 s, six write times, a
+splash from 0.8 s on).
+
+ParaView (pvpython, Debian's 5.11): the script saves <case>.pvsm with no
+X display; tests/pvpython_state.py loads it on an Xvfb display (Debian's
+ParaView renders through GLX only) and reports, per time, each source's
+points and cells and a screenshot.
+
+Each tool's tests skip when the tool is absent (etc/setup --viewers
+installs them); CI sets HYBRID_REQUIRE_VIEWERS=1, which turns those skips
+into failures so that a CI run cannot pass without running them.
+"""
+
+import json
+import os
+import re
+import shutil
+import subprocess
+
+import meshio
+import numpy as np
+import pytest
+
+from conftest import PROJECT, copy_tutorial, run
+
+PARAVIEW_SCRIPT = PROJECT / "bin" / "hybridParaView"
+PVPYTHON_STATE = PROJECT / "tests" / "pvpython_state.py"
+CELLS = 24 * 24 * 36            # the -test grid (Allrun -test)
+RADIUS = 0.75                   # the sphere (constant/rigidBodyProperties)
+SPACING = 8.0 / 24              # the -test grid's cells [m]
+FIRST, SPLASH = "0.2", "1.2"    # the sphere in the air; the last time
+
+
+def need(tool, install):
+    """The path of tool, or skip (fail under HYBRID_REQUIRE_VIEWERS=1)."""
+    path = shutil.which(tool)
+    if path is None:
+        reason = f"{tool} is not installed ({install})"
+        if os.environ.get("HYBRID_REQUIRE_VIEWERS") == "1":
+            pytest.fail(f"HYBRID_REQUIRE_VIEWERS=1 and {reason}")
+        pytest.skip(reason)
+    return path
+
+
+@pytest.fixture(scope="module")
+def x_display():
+    """An X display for pvpython (Debian's ParaView renders through GLX
+    only): DISPLAY when set, else an Xvfb of our own on a display number
+    it chooses (-displayfd: no race with another X server starting)."""
+    if os.environ.get("DISPLAY"):
+        yield os.environ["DISPLAY"]
+        return
+    xvfb = need("Xvfb", "apt-get install xvfb: Debian's ParaView renders "
+                "through GLX and needs an X server")
+    read, write = os.pipe()
+    server = subprocess.Popen(
+        [xvfb, "-displayfd", str(write), "-screen", "0", "1280x1024x24",
+         "-nolisten", "tcp"], pass_fds=(write,),
+        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+        stdin=subprocess.DEVNULL)
+    os.close(write)
+    with os.fdopen(read) as given:
+        number = given.readline().strip()       # once it accepts clients
+    try:
+        assert number, f"Xvfb did not start (exit {server.poll()})"
+        yield f":{number}"
+    finally:
+        server.terminate()
+        server.wait(timeout=30)
+
+
+def no_display_env():
+    return {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+
+
+@pytest.fixture(scope="module")
+def splash(tmp_path_factory):
+    """sphereSplash's -test run with the frames and exports (-render)."""
+    case = copy_tutorial("sphereSplash", tmp_path_factory.mktemp("viewers"))
+    run(["./Allrun", "-test", "-render"], cwd=case, log="log.Allrun.test")
+    return case
+
+
+def pixels(path):
+    from PIL import Image
+    return np.asarray(Image.open(path).convert("RGB")).astype(int)
+
+
+def colour_counts(path):
+    """Pixels of the body's green, the liquid's blue and the spray's
+    orange (the colours of bin/hybridRender, shaded)."""
+    rgb = pixels(path)
+    r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
+    return {
+        "body": int(np.count_nonzero((g > r + 40) & (g > b + 40))),
+        "liquid": int(np.count_nonzero((b > r + 60) & (b > g + 40))),
+        "spray": int(np.count_nonzero((r > g + 60) & (r > b + 60))),
+    }
+
+
+def body_centre(case, time):
+    """The centre the solver wrote in <time>/uniform/rigidBodyState."""
+    text = (case / time / "uniform" / "rigidBodyState").read_text()
+    match = re.search(r"\bcentre\s*\(([^)]*)\)", text)
+    return np.array(match.group(1).split(), dtype=float)
+
+
+def vtp_points(path):
+    """NumberOfPoints of a VTK XML PolyData file's piece."""
+    head = path.read_bytes()[:4096].decode("latin-1")
+    return int(re.search(r'NumberOfPoints="(\d+)"', head.replace("'", '"'))
+               .group(1))
+
+
+def series_file(series, time):
+    """The file of a .series at a time."""
+    for entry in json.loads(series.read_text())["files"]:
+        if abs(entry["time"] - float(time)) < 1e-9:
+            return series.parent / entry["name"]
+    raise AssertionError(f"{series} has no time {time}")
+
+
+@pytest.fixture(scope="module")
+def paraview(splash, x_display):
+    """bin/hybridParaView's state of the run (saved with no X display),
+    loaded by tests/pvpython_state.py at the first time and the splash;
+    (case, saving's output, report)."""
+    pvpython = need("pvpython", "etc/setup --viewers: apt-get install "
+                    "paraview python3-paraview")
+    saved = subprocess.run(
+        [pvpython, str(PARAVIEW_SCRIPT), str(splash)], cwd=splash,
+        env=no_display_env(), stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT, text=True, timeout=300,
+        stdin=subprocess.DEVNULL)
+    (splash / "log.hybridParaView").write_text(saved.stdout)
+    assert saved.returncode == 0, \
+        f"exit {saved.returncode}:\n{saved.stdout[-3000:]}"
+    state = splash / "sphereSplash.pvsm"
+    out = splash / "paraview"
+    out.mkdir()
+    loaded = subprocess.run(
+        [pvpython, "--force-offscreen-rendering",
+         str(PVPYTHON_STATE), str(state), str(out), FIRST, SPLASH,
+         f"{SPLASH}:particles"],
+        cwd=splash, env={**no_display_env(), "DISPLAY": x_display},
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        timeout=300, stdin=subprocess.DEVNULL)
+    (splash / "log.pvpython_state").write_text(loaded.stdout
+                                               + loaded.stderr)
+    assert loaded.returncode == 0, \
+        f"exit {loaded.returncode}:\n{loaded.stderr[-3000:]}"
+    report = json.loads(loaded.stdout.strip().splitlines()[-1])
+    return splash, saved.stdout, report
+
+
+@pytest.mark.slow
+def test_paraview_state_saved_without_display(paraview):
+    """pvpython bin/hybridParaView CASE (DISPLAY unset, no X server)
+    writes <case>.pvsm, and the state holds the four parts and a time line
+    that snaps to the write times of the series."""
+    case, output, report = paraview
+    print(output)
+    assert f"wrote {case / 'sphereSplash.pvsm'}" in output
+    assert report["play_mode"] == "'Snap To TimeSteps'"
+    series = json.loads((case / "VTK" / "lagrangian" / "sphCloud" /
+                         "sphCloud.vtp.series").read_text())
+    assert report["times"] == pytest.approx(
+        sorted(e["time"] for e in series["files"]))
+    shown = {name for name, s in report["at"][FIRST]["sources"].items()
+             if s["visible"]}
+    assert shown == {"fields", "body", "liquid surface", "particles"}
+
+
+@pytest.mark.slow
+def test_paraview_parts_have_data(paraview):
+    """At the first time and at the splash: the fields are the grid (its
+    cells, not the particles the reader would add), the body's contour is
+    a sphere of the body's radius at the centre the solver wrote, and the
+    surface and particle sources have the points of their files."""
+    case, _, report = paraview
+    surfaces = case / "postProcessing" / "hybridSurface" / \
+        "hybridSurface.vtp.series"
+    cloud = case / "VTK" / "lagrangian" / "sphCloud" / "sphCloud.vtp.series"
+    for time in (FIRST, SPLASH):
+        sources = report["at"][time]["sources"]
+        print(time, {k: (v["points"], v["cells"])
+                     for k, v in sources.items()})
+        assert sources["fields"]["cells"] == CELLS
+
+        body = sources["body"]
+        low, high = np.array(body["bounds"]).reshape(3, 2).T
+        centre = body_centre(case, time)
+        print(f"body at {time}: box {low} .. {high}, centre {centre}")
+        assert body["points"] > 30
+        assert np.all(np.abs(0.5 * (low + high) - centre) < 0.5 * SPACING)
+        assert np.all(np.abs((high - low) - 2 * RADIUS) < SPACING)
+
+        assert sources["liquid surface"]["points"] == \
+            vtp_points(series_file(surfaces, time)) > 0
+        assert sources["particles"]["points"] == \
+            vtp_points(series_file(cloud, time))
+    # the splash: particles, some of them out of the liquid
+    assert report["at"][SPLASH]["sources"]["particles"]["points"] > 0
+    exported = meshio.read(case / "exports" / "sphereSplash" /
+                           f"particles_{SPLASH}.ply")
+    assert np.count_nonzero(exported.point_data["in_liquid"] == 0) > 0
+
+
+@pytest.mark.slow
+def test_paraview_screenshots(paraview):
+    """Screenshots of the state's view rendered off-screen: the body's
+    green and the liquid's blue at the first time (the sphere in the air)
+    and at the splash; with the surface hidden, the particles in the
+    orange of their airborne flag."""
+    case, _, report = paraview
+    counts = {key: colour_counts(at["png"])
+              for key, at in report["at"].items()}
+    print(counts)
+    assert counts[FIRST]["body"] > 150
+    assert counts[FIRST]["liquid"] > 5000
+    assert counts[SPLASH]["body"] > 50
+    assert counts[SPLASH]["liquid"] > 5000
+    assert counts[FIRST]["spray"] == 0
+    airborne = meshio.read(case / "exports" / "sphereSplash" /
+                           f"particles_{SPLASH}.ply").point_data["airborne"]
+    assert np.count_nonzero(airborne == 1) > 0
+    assert counts[f"{SPLASH}:particles"]["spray"] > 10
+
