@@ -1,12 +1,14 @@
 """What a user opens and sees (issue 13): bin/hybridParaView's state in
-ParaView, on a real run of the
+ParaView and bin/hybridBlender's scene in Blender, on a real run of the
 sphereSplash tutorial (./Allrun -test -render: 1.2 s, six write times, a
 splash from 0.8 s on).
 
 ParaView (pvpython, Debian's 5.11): the script saves <case>.pvsm with no
 X display; tests/pvpython_state.py loads it on an Xvfb display (Debian's
 ParaView renders through GLX only) and reports, per time, each source's
-points and cells and a screenshot.
+points and cells and a screenshot.  Blender: bin/hybridBlender imports
+the PLY exports in the background and tests/blender_scene.py reports the
+objects and renders a frame.
 
 Each tool's tests skip when the tool is absent (etc/setup --viewers
 installs them); CI sets HYBRID_REQUIRE_VIEWERS=1, which turns those skips
@@ -228,3 +230,128 @@ def test_paraview_screenshots(paraview):
     assert np.count_nonzero(airborne == 1) > 0
     assert counts[f"{SPLASH}:particles"]["spray"] > 10
 
+
+# ---------------------------------------------------------------------------
+# Blender
+
+BLENDER_SCRIPT = PROJECT / "bin" / "hybridBlender"
+BLENDER_SCENE = PROJECT / "tests" / "blender_scene.py"
+
+
+def blender(args, case, log):
+    """blender in the background on factory settings, its log in case."""
+    proc = subprocess.run(
+        [need("blender", "etc/setup --viewers: apt-get install blender"),
+         "--background", "--factory-startup", *map(str, args)],
+        cwd=case, env=no_display_env(), stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT, text=True, timeout=600,
+        stdin=subprocess.DEVNULL)
+    (case / log).write_text(proc.stdout)
+    assert proc.returncode == 0, \
+        f"exit {proc.returncode}:\n{proc.stdout[-3000:]}"
+    return proc.stdout
+
+
+@pytest.fixture(scope="module")
+def blend(splash):
+    """bin/hybridBlender's .blend of the run's exports, opened again by
+    tests/blender_scene.py, which renders the first and the last frame and
+    the last without the surface; (case, the script's output, report)."""
+    need("blender", "etc/setup --viewers: apt-get install blender")
+    output = blender(["--python", BLENDER_SCRIPT, "--", splash], splash,
+                     "log.hybridBlender")
+    out = splash / "blender"
+    out.mkdir()
+    scene = blender(["--python", BLENDER_SCENE, "--",
+                     splash / "sphereSplash.blend", out, 1, 6,
+                     "6:particles"], splash, "log.blender_scene")
+    line = [s for s in scene.splitlines() if s.startswith("REPORT ")][-1]
+    return splash, output, json.loads(line[len("REPORT "):])
+
+
+def export_times(case):
+    folder = case / "exports" / "sphereSplash"
+    return sorted({p.stem.split("_", 1)[1] for p in folder.glob("*.ply")},
+                  key=float)
+
+
+@pytest.mark.slow
+def test_blender_scene_has_every_export(blend):
+    """One object per PLY export with vertices, each shown on its own
+    frame only (frame i: the i-th write time), under the case's empty that
+    turns the case's up axis (y, against g) to Blender's z; the vertex
+    counts and the first vertex (turned) are the files'."""
+    case, output, report = blend
+    print(output[-500:])
+    assert f"wrote {case / 'sphereSplash.blend'}" in output
+    times = export_times(case)
+    assert len(times) == 6
+    assert report["frames"] == [1, len(times)] and report["fps"] == 5
+    assert report["engine"] == "CYCLES" and report["camera"] == "camera"
+    assert report["y_to"] == pytest.approx([0, 0, 1], abs=1e-6)
+    folder = case / "exports" / "sphereSplash"
+    expected = set()
+    for frame, time in enumerate(times, start=1):
+        for kind in ("surface", "body", "particles"):
+            ply = meshio.read(folder / f"{kind}_{time}.ply")
+            if not len(ply.points):
+                continue            # no particles yet: no object
+            name = f"{kind} {time}"
+            expected.add(name)
+            obj = report["objects"][name]
+            assert obj["parent"] == "sphereSplash"
+            assert obj["shown"] == [frame], name
+            assert obj["vertices"] == len(ply.points), name
+            x, y, z = ply.points[0]
+            assert obj["first"] == pytest.approx([x, -z, y], abs=1e-5)
+            if kind != "particles":
+                assert obj["faces"] == len(ply.cells_dict["triangle"])
+    assert set(report["objects"]) == expected
+    assert sum(name.startswith("particles") for name in expected) >= 3
+
+
+@pytest.mark.slow
+def test_blender_attributes_are_the_files(blend):
+    """The extra vertex properties of the exports are point attributes in
+    Blender, whichever importer this Blender has (4.1's reads them, older
+    ones' are completed from the file): the surface's velocity, the
+    particles' velocity, volume, radius, airborne and in_liquid flags and
+    colour."""
+    case, _, report = blend
+    print(f"Blender {report['version']}")
+    folder = case / "exports" / "sphereSplash"
+    for name, obj in report["objects"].items():
+        kind, time = name.split(" ")
+        ply = meshio.read(folder / f"{kind}_{time}.ply")
+        names = {"surface": ("vx", "vy", "vz"), "body": (),
+                 "particles": ("vx", "vy", "vz", "volume", "radius",
+                               "airborne", "in_liquid")}[kind]
+        for prop in names:
+            assert obj["attributes"][prop] == pytest.approx(
+                float(np.sum(ply.point_data[prop].astype(float))),
+                rel=1e-5, abs=1e-6), (name, prop)
+        if kind == "particles":
+            assert obj["colours"] == ["Col"]
+            assert obj["modifiers"] == ["NODES"]
+        else:
+            assert obj["materials"] == [f"hybrid {kind}"]
+
+
+@pytest.mark.slow
+def test_blender_renders(blend):
+    """Cycles renders of the saved scene: the body's green and the
+    liquid's blue on the first frame (the sphere in the air) and the last;
+    without the surface, the particles' colours (orange out of the liquid,
+    blue in it)."""
+    case, _, report = blend
+    counts = {key: colour_counts(png)
+              for key, png in report["renders"].items()}
+    print(counts)
+    assert counts["1"]["body"] > 50 and counts["1"]["liquid"] > 2000
+    assert counts["6"]["body"] > 20 and counts["6"]["liquid"] > 2000
+    assert counts["1"]["spray"] == 0
+    last = meshio.read(case / "exports" / "sphereSplash" /
+                       f"particles_{export_times(case)[-1]}.ply")
+    assert np.count_nonzero(last.point_data["in_liquid"] == 0) > 0
+    assert counts["6:particles"]["spray"] > 5
+    assert 0 < counts["6:particles"]["liquid"] < counts["6"]["liquid"] / 10
