@@ -355,3 +355,46 @@ def test_blender_renders(blend):
     assert np.count_nonzero(last.point_data["in_liquid"] == 0) > 0
     assert counts["6:particles"]["spray"] > 5
     assert 0 < counts["6:particles"]["liquid"] < counts["6"]["liquid"] / 10
+
+
+def doc_snippet():
+    """The Python block of doc/rendering.md's Blender section."""
+    text = (PROJECT / "doc" / "rendering.md").read_text()
+    section = text[text.index("\n## Blender"):]
+    return re.search(r"```python\n(.*?)```", section, re.S).group(1)
+
+
+def test_blender_doc_snippet(tmp_path):
+    """doc/rendering.md's import_ply() imports a PLY file (a triangle with
+    an extra vertex property, written here) in this Blender: one object of
+    the file's vertices and face."""
+    need("blender", "etc/setup --viewers: apt-get install blender")
+    ply = tmp_path / "triangle.ply"
+    points = np.array([[0, 0, 0], [1, 0, 0], [0, 2, 0]], dtype="<f4")
+    vertices = np.zeros(3, dtype=[("x", "<f4"), ("y", "<f4"), ("z", "<f4"),
+                                  ("volume", "<f4")])
+    for i, axis in enumerate("xyz"):
+        vertices[axis] = points[:, i]
+    vertices["volume"] = [1e-3, 2e-3, 3e-3]
+    ply.write_bytes(
+        b"ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
+        b"property float x\nproperty float y\nproperty float z\n"
+        b"property float volume\nelement face 1\n"
+        b"property list uchar int vertex_indices\nend_header\n"
+        + vertices.tobytes() + bytes([3])
+        + np.array([0, 1, 2], dtype="<i4").tobytes())
+    script = tmp_path / "snippet.py"
+    script.write_text(
+        doc_snippet() + "\n\n"
+        "before = set(bpy.data.objects)\n"
+        f"import_ply({str(ply)!r})\n"
+        "new = [o for o in bpy.data.objects if o not in before]\n"
+        "print('SNIPPET', bpy.app.version_string, len(new),\n"
+        "      len(new[0].data.vertices), len(new[0].data.polygons),\n"
+        "      max(v.co.y for v in new[0].data.vertices))\n")
+    output = blender(["--python", script], tmp_path, "log.snippet")
+    line = [s for s in output.splitlines() if s.startswith("SNIPPET ")][-1]
+    print(line)
+    _, version, objects, nv, nf, top = line.split()
+    assert (int(objects), int(nv), int(nf)) == (1, 3, 1)
+    assert float(top) == pytest.approx(2.0)
