@@ -63,32 +63,36 @@ void Foam::sphBodyInteractionModels::rigidBodyWall::calcCellWidths()
 Foam::sphBodyInteractionModels::rigidBodyWall::rigidBodyWall
 (
     const dictionary& subModels,
+    dictionary& properties,
     const fvMesh& mesh,
     const scalar wallRestitution
 )
 :
-    sphBodyInteractionModel(typeName, subModels, mesh, wallRestitution),
+    sphBodyInteractionModel
+    (
+        typeName,
+        subModels,
+        properties,
+        mesh,
+        wallRestitution
+    ),
     skin_(0.01),
     cellWidth_(),
     bodies_()
 {
-    const dictionary* dictPtr =
-        subModels.findDict(word(typeName) + "Coeffs", keyType::LITERAL);
+    // A copy of rigidBodyWallCoeffs, empty if absent: errors still name
+    // the file and line
+    const dictionary& dict = coeffDict();
 
-    if (dictPtr)
+    skin_ = dict.getOrDefault<scalar>("skin", skin_);
+    if (!(skin_ > 0 && skin_ < 0.5))
     {
-        const dictionary& dict = *dictPtr;
-
-        skin_ = dict.getOrDefault<scalar>("skin", skin_);
-        if (!(skin_ > 0 && skin_ < 0.5))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Entry 'skin' = " << skin_ << " must lie in (0, 0.5)"
-                << exit(FatalIOError);
-        }
-
-        checkEntries(dict, {"restitution", "skin"});
+        FatalIOErrorInFunction(dict)
+            << "Entry 'skin' = " << skin_ << " must lie in (0, 0.5)"
+            << exit(FatalIOError);
     }
+
+    checkEntries(dict, {"restitution", "skin"});
 
     calcCellWidths();
 }
@@ -103,9 +107,9 @@ void Foam::sphBodyInteractionModels::rigidBodyWall::correct()
     if (found.empty())
     {
         FatalErrorInFunction
-            << "bodyInteractionModel " << typeName << " is selected but the"
-            << " mesh has no rigid body (a rigidBodyPenalisation fvOption"
-            << " in system/fvOptions)" << exit(FatalError);
+            << "bodyInteractionModel " << modelType() << " is selected but"
+            << " the mesh has no rigid body (a rigidBodyPenalisation"
+            << " fvOption in system/fvOptions)" << exit(FatalError);
     }
 
     names_ = found.sortedToc();

@@ -120,6 +120,7 @@ public:
         rigidBodyWall
         (
             const dictionary& subModels,
+            dictionary& properties,
             const fvMesh& mesh,
             const scalar wallRestitution
         );

@@ -138,8 +138,12 @@ int main(int argc, char *argv[])
     };
 
     sphCloud cloud(mesh);
-    autoPtr<absorptionModel> model =
-        absorptionModel::New(cloud.subModels(), mesh);
+    autoPtr<absorptionModel> model = absorptionModel::New
+    (
+        cloud.subModels(),
+        cloud.subModelProperties(),
+        mesh
+    );
     const absorptionModels::alphaThreshold& at =
         refCast<const absorptionModels::alphaThreshold>(model());
 
@@ -294,7 +298,7 @@ int main(int argc, char *argv[])
         coeffs.set("airborneAlpha", 0.3);
         coeffs.set("alphaAbsorb", 0.7);
         autoPtr<absorptionModel> model3 =
-            absorptionModel::New(subModels, mesh);
+            absorptionModel::New(subModels, cloud.subModelProperties(), mesh);
         const absorptionModels::alphaThreshold& at3 =
             refCast<const absorptionModels::alphaThreshold>(model3());
 
@@ -497,11 +501,11 @@ int main(int argc, char *argv[])
         subModels.subDictOrAdd("alphaThresholdCoeffs")
             .set("returnMomentum", false);
         autoPtr<absorptionModel> model5 =
-            absorptionModel::New(subModels, mesh);
+            absorptionModel::New(subModels, cloud.subModelProperties(), mesh);
 
         subModels.set("absorptionModel", "none");
         autoPtr<absorptionModel> none =
-            absorptionModel::New(subModels, mesh);
+            absorptionModel::New(subModels, cloud.subModelProperties(), mesh);
 
         cloud.clear();
         setAlpha(0.8, 0.5, 0, 0.5);

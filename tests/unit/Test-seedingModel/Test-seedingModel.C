@@ -110,7 +110,8 @@ int main(int argc, char *argv[])
     U.correctBoundaryConditions();
 
     sphCloud cloud(mesh);
-    autoPtr<seedingModel> model = seedingModel::New(cloud.subModels(), mesh);
+    autoPtr<seedingModel> model =
+        seedingModel::New(cloud.subModels(), cloud.subModelProperties(), mesh);
 
     const scalar gamma =
         refCast<const seedingModels::underResolvedCell>(model()).gamma();
@@ -267,7 +268,8 @@ int main(int argc, char *argv[])
     {
         dictionary sub;
         sub.add("seedingModel", "none");
-        autoPtr<seedingModel> none = seedingModel::New(sub, mesh);
+        autoPtr<seedingModel> none =
+            seedingModel::New(sub, cloud.subModelProperties(), mesh);
         IDLList<sphParcel> p0;
         scalarField dV0;
         none->seed(alpha, U, cloud.rho0(), p0, dV0);

@@ -257,11 +257,19 @@ int main(int argc, char *argv[])
             dimensionedVector("U", dimVelocity, vector(0, 0, 20))
         );
 
-        autoPtr<seedingModel> withBodies =
-            seedingModel::New(cloud.subModels(), mesh);
+        autoPtr<seedingModel> withBodies = seedingModel::New
+        (
+            cloud.subModels(),
+            cloud.subModelProperties(),
+            mesh
+        );
         withBodies->setBodies(bodies);
-        autoPtr<seedingModel> without =
-            seedingModel::New(cloud.subModels(), mesh);
+        autoPtr<seedingModel> without = seedingModel::New
+        (
+            cloud.subModels(),
+            cloud.subModelProperties(),
+            mesh
+        );
 
         IDLList<sphParcel> p1, p2;
         scalarField dV1, dV2;
@@ -336,8 +344,12 @@ int main(int argc, char *argv[])
         const scalar vParticles0 = cloud.totalVolume();
         const scalarField alpha0(alpha.primitiveField());
 
-        autoPtr<absorptionModel> absorption =
-            absorptionModel::New(cloud.subModels(), mesh);
+        autoPtr<absorptionModel> absorption = absorptionModel::New
+        (
+            cloud.subModels(),
+            cloud.subModelProperties(),
+            mesh
+        );
         scalarField dV;
         vectorField dM;
         const label nAbs =

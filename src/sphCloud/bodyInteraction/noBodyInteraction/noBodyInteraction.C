@@ -35,11 +35,19 @@ namespace sphBodyInteractionModels
 Foam::sphBodyInteractionModels::noBodyInteraction::noBodyInteraction
 (
     const dictionary& subModels,
+    dictionary& properties,
     const fvMesh& mesh,
     const scalar wallRestitution
 )
 :
-    sphBodyInteractionModel(typeName, subModels, mesh, wallRestitution)
+    sphBodyInteractionModel
+    (
+        typeName,
+        subModels,
+        properties,
+        mesh,
+        wallRestitution
+    )
 {}
 
 

@@ -57,6 +57,7 @@ public:
         noBodyInteraction
         (
             const dictionary& subModels,
+            dictionary& properties,
             const fvMesh& mesh,
             const scalar wallRestitution
         );

@@ -11,6 +11,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "sphBodyInteractionModel.H"
+#include "subModelDict.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -27,29 +28,32 @@ Foam::sphBodyInteractionModel::sphBodyInteractionModel
 (
     const word& modelType,
     const dictionary& subModels,
+    dictionary& properties,
     const fvMesh& mesh,
     const scalar wallRestitution
 )
 :
+    subModelBase
+    (
+        properties,
+        subModelDict(subModels, modelType),
+        typeName,
+        modelType
+    ),
     mesh_(mesh),
-    coeffs_(subModels.subOrEmptyDict(modelType + "Coeffs")),
     restitution_(wallRestitution),
     solidFraction_()
 {
-    const dictionary* dictPtr =
-        subModels.findDict(modelType + "Coeffs", keyType::LITERAL);
+    // Without the entry the cloud's wall value, which the cloud checked
+    const dictionary& dict = coeffDict();
 
-    if (dictPtr)
+    restitution_ = dict.getOrDefault<scalar>("restitution", wallRestitution);
+
+    if (restitution_ < 0 || restitution_ > 1)
     {
-        restitution_ =
-            dictPtr->getOrDefault<scalar>("restitution", wallRestitution);
-
-        if (restitution_ < 0 || restitution_ > 1)
-        {
-            FatalIOErrorInFunction(*dictPtr)
-                << "Entry 'restitution' must lie in [0, 1], found "
-                << restitution_ << exit(FatalIOError);
-        }
+        FatalIOErrorInFunction(dict)
+            << "Entry 'restitution' must lie in [0, 1], found "
+            << restitution_ << exit(FatalIOError);
     }
 }
 

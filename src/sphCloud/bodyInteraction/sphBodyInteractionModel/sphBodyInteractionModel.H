@@ -42,7 +42,11 @@ Description
 
     Selected by the keyword bodyInteractionModel in the subModels
     dictionary of constant/sphCloudProperties (default none); coefficients
-    in \<model\>Coeffs.
+    in \<model\>Coeffs.  The base is OpenFOAM's subModelBase (baseName()
+    sphBodyInteractionModel, modelType() the model's name, coeffDict() its
+    \<model\>Coeffs, empty when absent; active() is subModelBase's, false
+    for a model without bodies), with the cloud's properties dictionary
+    (sphCloud::subModelProperties) given to New.
 
 Usage
     \verbatim
@@ -68,6 +72,7 @@ SourceFiles
 
 #include "fvMesh.H"
 #include "dictionary.H"
+#include "subModelBase.H"
 #include "runTimeSelectionTables.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -80,6 +85,8 @@ namespace Foam
 \*---------------------------------------------------------------------------*/
 
 class sphBodyInteractionModel
+:
+    public subModelBase
 {
 protected:
 
@@ -87,9 +94,6 @@ protected:
 
         //- The mesh
         const fvMesh& mesh_;
-
-        //- The model's coefficients (\<type\>Coeffs, empty if absent)
-        const dictionary coeffs_;
 
         //- Coefficient of restitution of the bodies' surfaces
         scalar restitution_;
@@ -131,21 +135,24 @@ public:
             dictionary,
             (
                 const dictionary& subModels,
+                dictionary& properties,
                 const fvMesh& mesh,
                 const scalar wallRestitution
             ),
-            (subModels, mesh, wallRestitution)
+            (subModels, properties, mesh, wallRestitution)
         );
 
 
     // Constructors
 
-        //- Construct from the subModels dictionary, the model type, the mesh
-        //  and the cloud's wall restitution (the default of the bodies')
+        //- Construct from the model type, the subModels dictionary, the
+        //  cloud's properties dictionary, the mesh and the cloud's wall
+        //  restitution (the default of the bodies')
         sphBodyInteractionModel
         (
             const word& modelType,
             const dictionary& subModels,
+            dictionary& properties,
             const fvMesh& mesh,
             const scalar wallRestitution
         );
@@ -158,10 +165,12 @@ public:
 
 
     //- Select from the keyword bodyInteractionModel of the subModels
-    //  dictionary (none if absent)
+    //  dictionary (none if absent); properties (the cloud's,
+    //  sphCloud::subModelProperties) must outlive the model
     static autoPtr<sphBodyInteractionModel> New
     (
         const dictionary& subModels,
+        dictionary& properties,
         const fvMesh& mesh,
         const scalar wallRestitution
     );
@@ -173,12 +182,6 @@ public:
 
     // Member Functions
 
-        //- The coefficients dictionary
-        const dictionary& coeffs() const
-        {
-            return coeffs_;
-        }
-
         //- Coefficient of restitution of the bodies' surfaces
         scalar restitution() const
         {
@@ -186,6 +189,7 @@ public:
         }
 
         //- Are there bodies?  Without, the cloud makes no body test at all
+        //  (subModelBase's active status)
         virtual bool active() const = 0;
 
         //- Take the bodies' current state (once per grid step, before the

@@ -18,6 +18,7 @@ Foam::autoPtr<Foam::sphBodyInteractionModel>
 Foam::sphBodyInteractionModel::New
 (
     const dictionary& subModels,
+    dictionary& properties,
     const fvMesh& mesh,
     const scalar wallRestitution
 )
@@ -44,7 +45,7 @@ Foam::sphBodyInteractionModel::New
 
     return autoPtr<sphBodyInteractionModel>
     (
-        cstrIter()(subModels, mesh, wallRestitution)
+        cstrIter()(subModels, properties, mesh, wallRestitution)
     );
 }
 

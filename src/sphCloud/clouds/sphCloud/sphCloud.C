@@ -277,6 +277,7 @@ Foam::sphCloud::sphCloud
     restitution_(0),
     outflowVolume_(0),
     nOutflow_(0),
+    subModelProperties_(),
     bodyInteraction_(),
     nBodyHits_(0),
     nBodyStuck_(0),
@@ -284,8 +285,13 @@ Foam::sphCloud::sphCloud
 {
     readProperties();
 
-    bodyInteraction_ =
-        sphBodyInteractionModel::New(subModels_, mesh_, restitution_);
+    bodyInteraction_ = sphBodyInteractionModel::New
+    (
+        subModels_,
+        subModelProperties_,
+        mesh_,
+        restitution_
+    );
 
     if (active_)
     {

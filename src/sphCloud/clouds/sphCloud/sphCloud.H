@@ -158,6 +158,14 @@ class sphCloud
         //- Cumulative number of particles left through open patches
         label nOutflow_;
 
+        //- The properties of the cloud's sub-models (subModelBase's
+        //  properties(): what a model keeps for a restart with
+        //  setModelProperty).  No model keeps any there yet, so it is
+        //  neither read nor written: the bodies' unused impulses, the one
+        //  model state a restart needs, have their own file.  Declared
+        //  before the models (subModelBase refers to it).
+        dictionary subModelProperties_;
+
         //- The moving bodies the particles meet (none: no bodies)
         autoPtr<sphBodyInteractionModel> bodyInteraction_;
 
@@ -279,6 +287,14 @@ public:
             scalar restitution() const
             {
                 return restitution_;
+            }
+
+            //- The properties dictionary the cloud's sub-models refer to
+            //  (subModelBase), for their selectors (New): a model made
+            //  with it must not outlive the cloud
+            dictionary& subModelProperties()
+            {
+                return subModelProperties_;
             }
 
             //- The moving bodies the particles meet (subModels entry

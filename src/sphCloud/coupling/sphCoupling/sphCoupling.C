@@ -88,9 +88,11 @@ Foam::sphCoupling::sphCoupling
         bounding_.reset(new alphaBounding(mesh_, 10, tol));
     }
 
-    seeding_ = seedingModel::New(subModels, mesh_);
+    seeding_ =
+        seedingModel::New(subModels, cloud_.subModelProperties(), mesh_);
     seeding_->setBodies(cloud_.bodyInteraction());
-    absorption_ = absorptionModel::New(subModels, mesh_);
+    absorption_ =
+        absorptionModel::New(subModels, cloud_.subModelProperties(), mesh_);
 
     const dictionary& given = subModels.subDict("sphDynamics");
     const dictionary used(sphDynamicsDict(given, g));

@@ -12,6 +12,7 @@ License
 
 #include "absorptionModel.H"
 #include "roomSpill.H"
+#include "subModelDict.H"
 
 #include <algorithm>
 
@@ -234,11 +235,18 @@ Foam::absorptionModel::absorptionModel
 (
     const word& modelType,
     const dictionary& subModels,
+    dictionary& properties,
     const fvMesh& mesh
 )
 :
+    subModelBase
+    (
+        properties,
+        subModelDict(subModels, modelType),
+        typeName,
+        modelType
+    ),
     mesh_(mesh),
-    coeffs_(subModels.subOrEmptyDict(modelType + "Coeffs")),
     procFaces_(mesh)
 {}
 

@@ -42,7 +42,11 @@ Description
     processor patches (roomSpill, of the library volumeTransfer).
 
     Selected by the keyword absorptionModel in the subModels dictionary of
-    constant/sphCloudProperties; coefficients in \<model\>Coeffs.
+    constant/sphCloudProperties; coefficients in \<model\>Coeffs.  The
+    base is OpenFOAM's subModelBase (baseName() absorptionModel,
+    modelType() the model's name, coeffDict() its \<model\>Coeffs, empty
+    when absent), with the cloud's properties dictionary
+    (sphCloud::subModelProperties) given to New.
 
 Usage
     \verbatim
@@ -55,8 +59,12 @@ Usage
 
     Solver side, once per grid time step after the particles moved:
     \verbatim
-    autoPtr<absorptionModel> absorption =
-        absorptionModel::New(cloud.subModels(), mesh);
+    autoPtr<absorptionModel> absorption = absorptionModel::New
+    (
+        cloud.subModels(),
+        cloud.subModelProperties(),
+        mesh
+    );
     ...
     scalarField dVolume;
     vectorField dMomentum;
@@ -79,6 +87,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "volFields.H"
 #include "dictionary.H"
+#include "subModelBase.H"
 #include "runTimeSelectionTables.H"
 #include "sphCloud.H"
 #include "processorFaces.H"
@@ -93,6 +102,8 @@ namespace Foam
 \*---------------------------------------------------------------------------*/
 
 class absorptionModel
+:
+    public subModelBase
 {
 protected:
 
@@ -100,9 +111,6 @@ protected:
 
         //- The mesh
         const fvMesh& mesh_;
-
-        //- The model's coefficients (\<type\>Coeffs, empty if absent)
-        const dictionary coeffs_;
 
         //- The mesh's processor faces (deposit's spill across them)
         const processorFaces procFaces_;
@@ -194,18 +202,24 @@ public:
             autoPtr,
             absorptionModel,
             dictionary,
-            (const dictionary& subModels, const fvMesh& mesh),
-            (subModels, mesh)
+            (
+                const dictionary& subModels,
+                dictionary& properties,
+                const fvMesh& mesh
+            ),
+            (subModels, properties, mesh)
         );
 
 
     // Constructors
 
-        //- Construct from the subModels dictionary, the model type and mesh
+        //- Construct from the model type, the subModels dictionary, the
+        //  cloud's properties dictionary and the mesh
         absorptionModel
         (
             const word& modelType,
             const dictionary& subModels,
+            dictionary& properties,
             const fvMesh& mesh
         );
 
@@ -216,10 +230,13 @@ public:
         void operator=(const absorptionModel&) = delete;
 
 
-    //- Select from the keyword absorptionModel of the subModels dictionary
+    //- Select from the keyword absorptionModel of the subModels
+    //  dictionary; properties (the cloud's, sphCloud::subModelProperties)
+    //  must outlive the model
     static autoPtr<absorptionModel> New
     (
         const dictionary& subModels,
+        dictionary& properties,
         const fvMesh& mesh
     );
 
@@ -229,12 +246,6 @@ public:
 
 
     // Member Functions
-
-        //- The coefficients dictionary
-        const dictionary& coeffs() const
-        {
-            return coeffs_;
-        }
 
         //- Absorb particles of the cloud over a grid time step deltaT
         //  (called once per step): updates the particles' state, sets the

@@ -17,6 +17,7 @@ License
 Foam::autoPtr<Foam::absorptionModel> Foam::absorptionModel::New
 (
     const dictionary& subModels,
+    dictionary& properties,
     const fvMesh& mesh
 )
 {
@@ -37,7 +38,10 @@ Foam::autoPtr<Foam::absorptionModel> Foam::absorptionModel::New
         ) << exit(FatalIOError);
     }
 
-    return autoPtr<absorptionModel>(cstrIter()(subModels, mesh));
+    return autoPtr<absorptionModel>
+    (
+        cstrIter()(subModels, properties, mesh)
+    );
 }
 
 

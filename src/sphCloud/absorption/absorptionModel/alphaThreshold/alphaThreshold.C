@@ -91,10 +91,11 @@ void Foam::absorptionModels::alphaThreshold::readCoeffs
 Foam::absorptionModels::alphaThreshold::alphaThreshold
 (
     const dictionary& subModels,
+    dictionary& properties,
     const fvMesh& mesh
 )
 :
-    absorptionModel(typeName, subModels, mesh),
+    absorptionModel(typeName, subModels, properties, mesh),
     airborneAlpha_(0.5),
     alphaAbsorb_(0.5),
     minAge_(0.02),
@@ -105,12 +106,9 @@ Foam::absorptionModels::alphaThreshold::alphaThreshold
     nPartial_(0),
     carriedVolume_(0)
 {
-    // Look the coefficients up in subModels itself (not in the copy
-    // coeffs_) so that errors name the file and line
-    const dictionary* dictPtr =
-        subModels.findDict(word(typeName) + "Coeffs", keyType::LITERAL);
-
-    readCoeffs(dictPtr ? *dictPtr : coeffs_);
+    // A copy of alphaThresholdCoeffs, empty if absent: errors still name
+    // the file and line
+    readCoeffs(coeffDict());
 }
 
 

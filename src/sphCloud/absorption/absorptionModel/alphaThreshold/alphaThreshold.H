@@ -163,7 +163,12 @@ public:
 
     // Constructors
 
-        alphaThreshold(const dictionary& subModels, const fvMesh& mesh);
+        alphaThreshold
+        (
+            const dictionary& subModels,
+            dictionary& properties,
+            const fvMesh& mesh
+        );
 
 
     //- Destructor

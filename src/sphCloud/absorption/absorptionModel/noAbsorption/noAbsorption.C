@@ -30,10 +30,11 @@ namespace absorptionModels
 Foam::absorptionModels::noAbsorption::noAbsorption
 (
     const dictionary& subModels,
+    dictionary& properties,
     const fvMesh& mesh
 )
 :
-    absorptionModel(typeName, subModels, mesh)
+    absorptionModel(typeName, subModels, properties, mesh)
 {}
 
 

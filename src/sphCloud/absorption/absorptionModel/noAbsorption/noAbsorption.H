@@ -54,7 +54,12 @@ public:
 
     // Constructors
 
-        noAbsorption(const dictionary& subModels, const fvMesh& mesh);
+        noAbsorption
+        (
+            const dictionary& subModels,
+            dictionary& properties,
+            const fvMesh& mesh
+        );
 
 
     //- Destructor

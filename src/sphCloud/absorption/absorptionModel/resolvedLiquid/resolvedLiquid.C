@@ -31,10 +31,11 @@ namespace absorptionModels
 Foam::absorptionModels::resolvedLiquid::resolvedLiquid
 (
     const dictionary& subModels,
+    dictionary& properties,
     const fvMesh& mesh
 )
 :
-    absorptionModel(typeName, subModels, mesh),
+    absorptionModel(typeName, subModels, properties, mesh),
     alphaAbsorb_(0.5),
     airborneAlpha_(0.5),
     wallLayers_(1),
@@ -48,9 +49,9 @@ Foam::absorptionModels::resolvedLiquid::resolvedLiquid
     nPartial_(0),
     carriedVolume_(0)
 {
-    const dictionary* dictPtr =
-        subModels.findDict(word(typeName) + "Coeffs", keyType::LITERAL);
-    const dictionary& dict = (dictPtr ? *dictPtr : coeffs_);
+    // A copy of resolvedLiquidCoeffs, empty if absent: errors still name
+    // the file and line
+    const dictionary& dict = coeffDict();
 
     const wordList valid
     ({

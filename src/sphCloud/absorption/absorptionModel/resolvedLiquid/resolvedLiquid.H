@@ -154,7 +154,12 @@ public:
 
     // Constructors
 
-        resolvedLiquid(const dictionary& subModels, const fvMesh& mesh);
+        resolvedLiquid
+        (
+            const dictionary& subModels,
+            dictionary& properties,
+            const fvMesh& mesh
+        );
 
 
     //- Destructor

@@ -30,10 +30,11 @@ namespace seedingModels
 Foam::seedingModels::noSeeding::noSeeding
 (
     const dictionary& subModels,
+    dictionary& properties,
     const fvMesh& mesh
 )
 :
-    seedingModel(typeName, subModels, mesh)
+    seedingModel(typeName, subModels, properties, mesh)
 {}
 
 

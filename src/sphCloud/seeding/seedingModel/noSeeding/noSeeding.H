@@ -53,7 +53,12 @@ public:
 
     // Constructors
 
-        noSeeding(const dictionary& subModels, const fvMesh& mesh);
+        noSeeding
+        (
+            const dictionary& subModels,
+            dictionary& properties,
+            const fvMesh& mesh
+        );
 
 
     //- Destructor

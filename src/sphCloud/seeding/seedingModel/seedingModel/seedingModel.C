@@ -12,6 +12,7 @@ License
 
 #include "seedingModel.H"
 #include "plicReconstruction.H"
+#include "subModelDict.H"
 #include "Time.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -29,11 +30,19 @@ Foam::seedingModel::seedingModel
 (
     const word& modelType,
     const dictionary& subModels,
-    const fvMesh& mesh
+    dictionary& properties,
+    const fvMesh& mesh,
+    const bool coeffsRequired
 )
 :
+    subModelBase
+    (
+        properties,
+        subModelDict(subModels, modelType, coeffsRequired),
+        typeName,
+        modelType
+    ),
     mesh_(mesh),
-    coeffs_(subModels.subOrEmptyDict(modelType + "Coeffs")),
     bodies_(nullptr)
 {}
 

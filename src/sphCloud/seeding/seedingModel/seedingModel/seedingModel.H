@@ -27,7 +27,11 @@ Description
     none at points inside a body.
 
     Selected by the keyword seedingModel in the subModels dictionary of
-    constant/sphCloudProperties; coefficients in \<model\>Coeffs.
+    constant/sphCloudProperties; coefficients in \<model\>Coeffs.  The
+    base is OpenFOAM's subModelBase (baseName() seedingModel, modelType()
+    the model's name, coeffDict() its \<model\>Coeffs, empty when absent
+    unless the model requires them), with the cloud's properties
+    dictionary (sphCloud::subModelProperties) given to New.
 
 Usage
     \verbatim
@@ -50,6 +54,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "volFields.H"
 #include "dictionary.H"
+#include "subModelBase.H"
 #include "runTimeSelectionTables.H"
 #include "IDLList.H"
 #include "sphParcel.H"
@@ -66,6 +71,8 @@ namespace Foam
 \*---------------------------------------------------------------------------*/
 
 class seedingModel
+:
+    public subModelBase
 {
 protected:
 
@@ -73,9 +80,6 @@ protected:
 
         //- The mesh
         const fvMesh& mesh_;
-
-        //- The model's coefficients (\<type\>Coeffs, empty if absent)
-        const dictionary coeffs_;
 
         //- The moving bodies (nullptr: none)
         const sphBodyInteractionModel* bodies_;
@@ -128,19 +132,27 @@ public:
             autoPtr,
             seedingModel,
             dictionary,
-            (const dictionary& subModels, const fvMesh& mesh),
-            (subModels, mesh)
+            (
+                const dictionary& subModels,
+                dictionary& properties,
+                const fvMesh& mesh
+            ),
+            (subModels, properties, mesh)
         );
 
 
     // Constructors
 
-        //- Construct from the subModels dictionary, the model type and mesh
+        //- Construct from the model type, the subModels dictionary, the
+        //  cloud's properties dictionary and the mesh; coeffsRequired: a
+        //  missing \<modelType\>Coeffs is an error (else it reads empty)
         seedingModel
         (
             const word& modelType,
             const dictionary& subModels,
-            const fvMesh& mesh
+            dictionary& properties,
+            const fvMesh& mesh,
+            const bool coeffsRequired = false
         );
 
         //- No copy construct
@@ -150,10 +162,13 @@ public:
         void operator=(const seedingModel&) = delete;
 
 
-    //- Select from the keyword seedingModel of the subModels dictionary
+    //- Select from the keyword seedingModel of the subModels dictionary;
+    //  properties (the cloud's, sphCloud::subModelProperties) must
+    //  outlive the model
     static autoPtr<seedingModel> New
     (
         const dictionary& subModels,
+        dictionary& properties,
         const fvMesh& mesh
     );
 
@@ -189,12 +204,6 @@ public:
         virtual scalar nominalSpacing() const
         {
             return -1;
-        }
-
-        //- The coefficients dictionary
-        const dictionary& coeffs() const
-        {
-            return coeffs_;
         }
 
         //- Treat the bodies of the model as walls (ignored if the model

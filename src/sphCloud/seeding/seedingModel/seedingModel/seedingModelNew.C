@@ -17,6 +17,7 @@ License
 Foam::autoPtr<Foam::seedingModel> Foam::seedingModel::New
 (
     const dictionary& subModels,
+    dictionary& properties,
     const fvMesh& mesh
 )
 {
@@ -37,7 +38,7 @@ Foam::autoPtr<Foam::seedingModel> Foam::seedingModel::New
         ) << exit(FatalIOError);
     }
 
-    return autoPtr<seedingModel>(cstrIter()(subModels, mesh));
+    return autoPtr<seedingModel>(cstrIter()(subModels, properties, mesh));
 }
 
 

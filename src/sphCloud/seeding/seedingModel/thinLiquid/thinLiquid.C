@@ -34,10 +34,11 @@ namespace seedingModels
 Foam::seedingModels::thinLiquid::thinLiquid
 (
     const dictionary& subModels,
+    dictionary& properties,
     const fvMesh& mesh
 )
 :
-    seedingModel(typeName, subModels, mesh),
+    seedingModel(typeName, subModels, properties, mesh),
     particleSpacing_(0.5),
     alphaMin_(0.01),
     alphaMax_(0.99),
@@ -49,10 +50,9 @@ Foam::seedingModels::thinLiquid::thinLiquid
     thickness_(),
     deep_()
 {
-    // Errors name the file and line: the coefficients of subModels itself
-    const dictionary* dictPtr =
-        subModels.findDict(word(typeName) + "Coeffs", keyType::LITERAL);
-    const dictionary& dict = (dictPtr ? *dictPtr : coeffs_);
+    // A copy of thinLiquidCoeffs, empty if absent: errors still name the
+    // file and line
+    const dictionary& dict = coeffDict();
 
     const wordList valid
     ({

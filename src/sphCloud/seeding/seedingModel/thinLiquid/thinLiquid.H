@@ -157,7 +157,12 @@ public:
 
     // Constructors
 
-        thinLiquid(const dictionary& subModels, const fvMesh& mesh);
+        thinLiquid
+        (
+            const dictionary& subModels,
+            dictionary& properties,
+            const fvMesh& mesh
+        );
 
 
     //- Destructor

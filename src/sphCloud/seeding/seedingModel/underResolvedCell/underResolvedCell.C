@@ -70,10 +70,11 @@ Foam::seedingModels::underResolvedCell::cellSpans() const
 Foam::seedingModels::underResolvedCell::underResolvedCell
 (
     const dictionary& subModels,
+    dictionary& properties,
     const fvMesh& mesh
 )
 :
-    seedingModel(typeName, subModels, mesh),
+    seedingModel(typeName, subModels, properties, mesh, true),
     gamma_(0),
     particleVolume_(-1),
     particleSpacing_(-1),
@@ -84,9 +85,9 @@ Foam::seedingModels::underResolvedCell::underResolvedCell
     maxParticlesPerCell_(1000),
     cellSpans_()
 {
-    // The coefficients must exist: look them up in subModels so that the
-    // error names the file and the missing dictionary
-    const dictionary& dict = subModels.subDict(word(typeName) + "Coeffs");
+    // Required (the base's last argument): a missing underResolvedCellCoeffs
+    // is subDict's error, naming the file and the missing dictionary
+    const dictionary& dict = coeffDict();
 
     // A misspelt optional entry must not be silently ignored
     checkEntries

@@ -148,7 +148,12 @@ public:
 
     // Constructors
 
-        underResolvedCell(const dictionary& subModels, const fvMesh& mesh);
+        underResolvedCell
+        (
+            const dictionary& subModels,
+            dictionary& properties,
+            const fvMesh& mesh
+        );
 
 
     //- Destructor
