@@ -29,6 +29,13 @@ Description
     so for a flat or gently curved surface the integral of chi is the body's
     volume to second order in h/R.
 
+    The shape is not on OpenFOAM's subModelBase, as the cloud's sub-models
+    are: it is part of a rigid body, not a sub-model of a cloud, read
+    inline from the body's shape dictionary (type and the dimensions side
+    by side, no \<type\>Coeffs for coeffDict()), with no state of its own
+    and no properties dictionary of an owner to refer to (the body writes
+    its own state).
+
 Usage
     In constant/rigidBodyProperties:
     \verbatim

@@ -25,6 +25,14 @@ Description
     kernel object serves particles of any size. W is in 1/m^nDim, dWdr in
     1/m^(nDim+1) and supportRadius(h) in metres (W = 0 for r >= support).
 
+    Unlike the cloud's sub-models (seedingModel, absorptionModel,
+    sphBodyInteractionModel) the kernel is not on OpenFOAM's subModelBase:
+    it is selected by a name alone, with no \<kernel\>Coeffs to give
+    coeffDict() and no state to keep in a properties dictionary, and it is
+    made from the name and the dimension by sphMorrisDynamics (and by
+    tests) where there is no cloud whose properties dictionary
+    subModelBase could refer to.
+
 Usage
     Selected by name, e.g. from the cloud's dictionary:
     \verbatim
