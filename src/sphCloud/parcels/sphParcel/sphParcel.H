@@ -55,6 +55,17 @@ Description
     pressure of the impacts, sphCloud::impactPressure) or given to the body
     (sphBodyInteractionModel::addImpulse).
 
+    The end velocity of an SPH step (UEnd) is the parcel's own data, not
+    the trackingData's.  Cloud::move hands a parcel that reaches a
+    processor face in the middle of its track to the neighbouring
+    processor (streamed by operator<<, rebuilt by the Istream
+    constructor, both with UEnd), and the neighbour finishes the track
+    with its own trackingData, one object per processor shared by all its
+    parcels, of which nothing crosses.  The end of the track sets U to
+    UEnd, reflected by every wall and body met on the way, on whichever
+    processor the track ends: so UEnd crosses with the parcel.  It is not
+    one of the fields on disk (readFields sets it to U).
+
 Usage
     \verbatim
     sphParcel::trackingData td(cloud, 0.5);     // restitution coefficient
@@ -122,7 +133,8 @@ class sphParcel
         //- Velocity at the end of the current SPH step [m/s].  In a step
         //  with trackingData::endVelocity() the parcel tracks with U_ (the
         //  step's mean velocity) and takes UEnd_ when its track ends; a
-        //  wall met on the way reflects both.  Not written to disk.
+        //  wall met on the way reflects both.  Sent with the parcel to
+        //  another processor (see Description), not written to disk.
         vector UEnd_;
 
 
