@@ -10,6 +10,7 @@ short runs, pipeJet -test and damBreak -parallel -test, check the rest.
 """
 
 import hashlib
+import shutil
 import json
 import re
 import xml.etree.ElementTree as ET
@@ -130,3 +131,26 @@ def test_allclean_removes_the_run_settings(tmp_path):
         assert not settings.exists(), name
         assert (TUTORIALS / name / "system" / "controlDict").read_bytes() \
             == (case / "system" / "controlDict").read_bytes()
+
+
+@pytest.mark.slow
+def test_renamed_case_keeps_its_exports_together(tmp_path):
+    """A tutorial copied under another name writes its video, its .foam
+    file and all its exports under that name, as hybridSurface names the
+    surface's PLY files after the case folder (before, the body and
+    particle files went under the tutorial's name and the surfaces under
+    the folder's)."""
+    case = tmp_path / "myJet"
+    shutil.copytree(TUTORIALS / "pipeJet", case, symlinks=True)
+    run(["./Allrun", "-test", "-render"], case, log="log.Allrun",
+        timeout=900)
+    exports = case / "exports"
+    assert sorted(p.name for p in exports.iterdir()) == ["myJet"]
+    names = [p.name for p in (exports / "myJet").iterdir()]
+    assert any(n.startswith("surface_") for n in names), names
+    assert any(n.startswith("particles_") for n in names), names
+    assert (case / "frames" / "myJet.mp4").stat().st_size > 0
+    assert (case / "myJet.foam").is_file()
+    run(["./Allclean"], case, timeout=60)
+    assert not (case / "myJet.foam").exists()
+    assert not exports.exists()
