@@ -11,11 +11,14 @@ thresholded measures of run.py, do not see it), grid cells at or above
 seeded since the previous write, their outward speed against the grid's
 outward velocity in their cell and the alpha-weighted mean over the cell
 and its 8 neighbours (whether seeding hands particles a velocity the
-grid's liquid does not have).
+grid's liquid does not have).  And the liquid by the side walls (within
+--wall of them) above --wall-height, in the grid and in particles, with
+its mean upward velocity (whether the splash runs up the walls).
 
     . etc/bashrc && build/venv/bin/python bench/splashStudy/smearedSheet.py \\
         [--base 64] [--fine 128] [--end-time 0.03] [--write-interval 0.002] \\
-        [--radius 0.07] [--results bench/splashStudy/results_smeared]
+        [--radius 0.07] [--wall 0.0125] [--wall-height 0.2] \\
+        [--results bench/splashStudy/results_smeared]
 """
 
 import argparse
@@ -59,13 +62,15 @@ def particles(case):
     return out
 
 
-def analyse(case, n, radius, write_interval):
+def analyse(case, n, radius, write_interval, wall, height):
     """Rows of the per-time shares and seeding speeds of one run."""
     ny, dx = 3 * n // 2, WIDTH / n
     xc = (np.arange(n) + 0.5) * dx
     yc = (np.arange(ny) + 0.5) * dx
     outer = (np.abs(xc - CENTRE[0])[None, :] > radius) \
         & (yc > LEVEL + SPLASH_ABOVE)[:, None]
+    by_wall = ((xc < wall) | (xc > WIDTH - wall))[None, :] \
+        & (yc > height)[:, None]
     cloud = particles(case) if (Path(case) / "constant" /
                                 "sphCloudProperties").is_file() else {}
     rows = []
@@ -81,13 +86,23 @@ def analyse(case, n, radius, write_interval):
                * dx * dx / AREA,
                "resolved": float(alpha[outer & (alpha >= 0.5)].sum())
                * dx * dx / AREA,
-               "particles": 0.0, "seeded": 0}
+               "particles": 0.0, "seeded": 0,
+               "wall_grid": float(alpha[by_wall].sum()) * dx * dx / AREA,
+               "wall_grid_uy": float((alpha * U[..., 1])[by_wall].sum()
+                                     / max(alpha[by_wall].sum(), 1e-30)),
+               "wall_particles": 0.0}
         p = cloud.get(row["t"])
         if p is not None:
             pts, vol = p["Points"], p["volume"]
             far = (np.abs(pts[:, 0] - CENTRE[0]) > radius) \
                 & (pts[:, 1] > LEVEL + SPLASH_ABOVE)
             row["particles"] = float(vol[far].sum()) / DEPTH / AREA
+            near = ((pts[:, 0] < wall) | (pts[:, 0] > WIDTH - wall)) \
+                & (pts[:, 1] > height)
+            row["wall_particles"] = float(vol[near].sum()) / DEPTH / AREA
+            if near.any():
+                row["wall_particles_uy"] = float(
+                    (vol[near] * p["U"][near, 1]).sum() / vol[near].sum())
             new = p["age"] < write_interval
             if new.any():
                 i = np.clip((pts[new, 0] / dx).astype(int), 0, n - 1)
@@ -115,6 +130,10 @@ def main():
     parser.add_argument("--write-interval", type=float, default=0.002)
     parser.add_argument("--radius", type=float, default=0.07,
                         help="distance from the ball's axis [m]")
+    parser.add_argument("--wall", type=float, default=0.0125,
+                        help="distance from the side walls [m]")
+    parser.add_argument("--wall-height", type=float, default=0.2,
+                        help="height above the floor [m]")
     parser.add_argument("--results", type=Path, default=Path(
         __file__).resolve().parent / "results_smeared")
     opts = parser.parse_args()
@@ -133,11 +152,13 @@ def main():
             with open(case / f"log.{solver}", "w") as log:
                 subprocess.run([solver], cwd=case, check=True, stdout=log,
                                stderr=subprocess.STDOUT)
-            for row in analyse(case, n, opts.radius, opts.write_interval):
+            for row in analyse(case, n, opts.radius, opts.write_interval,
+                               opts.wall, opts.wall_height):
                 table.append({"solver": solver, "n": n, **row})
             print(f"{solver} {n}: done", flush=True)
     keys = ["solver", "n", "t", "smeared", "resolved", "particles",
-            "seeded", "u_particle", "u_cell", "u_liquid_3x3"]
+            "seeded", "u_particle", "u_cell", "u_liquid_3x3", "wall_grid",
+            "wall_grid_uy", "wall_particles", "wall_particles_uy"]
     with open(opts.results / "smeared.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys)
         w.writeheader()
@@ -158,6 +179,17 @@ def main():
         lines.append(f"| {r['solver']} {r['n']} | {r['t']:g} "
                      f"| {r['smeared']:.4f} | {r['resolved']:.4f} "
                      f"| {r['particles']:.4f} | {r['seeded']} | {speeds} |")
+    lines += ["", f"Liquid within {opts.wall} m of the side walls and "
+              f"above {opts.wall_height} m, / A, and its mean upward "
+              "velocity [m/s]:", "",
+              "| run | t | grid | grid u_y | particles | particles u_y |",
+              "|---|---:|---:|---:|---:|---:|"]
+    for r in table:
+        uy = f"{r['wall_particles_uy']:+.2f}" \
+            if "wall_particles_uy" in r else ""
+        lines.append(f"| {r['solver']} {r['n']} | {r['t']:g} "
+                     f"| {r['wall_grid']:.4f} | {r['wall_grid_uy']:+.2f} "
+                     f"| {r['wall_particles']:.4f} | {uy} |")
     (opts.results / "smeared.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines))
 
