@@ -9,11 +9,13 @@ polyDualMesh box of test_surface_meshes (non-hex cells).  The digests in
 surface_digests.json were recorded before fineLattice.C was split into
 its files, and the surface files' again when the decimation came (issue
 13: the triangles changed on purpose; the lattice files kept their
-digests); a change of the code that is meant to leave the results alone
-must leave them equal.  They hold for the toolchain they were recorded
-with (the compiler line in the file; another compiler or other flags may
-round differently, and the test is skipped).  After a change meant to
-alter the results, record them again:
+digests) and when its quality pass came (issue 13: the triangles below
+sliverAngle mended on purpose; with sliverAngle 0 the surface files kept
+the digests before it); a change of the code that is meant to leave the
+results alone must leave them equal.  They hold for the toolchain they
+were recorded with (the compiler line in the file; another compiler or
+other flags may round differently, and the test is skipped).  After a
+change meant to alter the results, record them again:
 
     build/venv/bin/python tests/test_surface_digest.py --record
 """

@@ -7,6 +7,11 @@ the PLY export with the velocity.
   half): a third of the triangles or fewer, still closed and manifold, the
   enclosed volume unchanged (the collapses keep it exactly, the flips are
   on flat stretches only), the area within 0.1 %, fewer slivers.
+- The quality pass's guarantee (doc/surfaces.md, "The decimation"): on
+  the surfaces of a real run, tutorials/sphereSplash's -test run (the
+  pool and its wall caps, the falling sphere's cavity, the splash and its
+  spray), no triangle with an angle below sliverAngle (10 degrees), the
+  log counting none left, closed, the volume and area kept.
 - writePly: exports/<case>/surface_<time>.ply beside the VTK files, the
   same points and triangles with the normals and the velocity: the grid's
   U where the surface comes from the grid, the particles' where it comes
@@ -21,11 +26,16 @@ import numpy as np
 import pytest
 
 from conftest import (
-    CENTRE, RADIUS, measure, mesh_checks, run,
+    CENTRE, RADIUS, copy_tutorial, measure, mesh_checks, run,
 )
 from hybridcases.surface import FOAM_HEADER, make_cube
 
 NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+
+# The default sliverAngle [deg], and the write times of sphereSplash's
+# -test run
+SLIVER_ANGLE = 10
+SPLASH_TIMES = ["0.2", "0.4", "0.6", "0.8", "1", "1.2"]
 
 
 def min_angles(points, triangles):
@@ -38,6 +48,20 @@ def min_angles(points, triangles):
     s, m, l_ = lengths.T
     cos = (m**2 + l_**2 - s**2) / np.maximum(2 * m * l_, 1e-300)
     return np.degrees(np.arccos(np.clip(cos, -1, 1)))
+
+
+def single_precision_slack(points, triangles):
+    """Per triangle, how far [deg] an angle may read below its double
+    precision value in a file of single-precision points: a rounding of
+    each point by 2^-23 of its largest coordinate, twice, over the
+    shortest edge."""
+    a, b, c = (points[triangles[:, i]] for i in range(3))
+    shortest = np.min(np.stack([np.linalg.norm(c - b, axis=1),
+                                np.linalg.norm(a - c, axis=1),
+                                np.linalg.norm(b - a, axis=1)], axis=1),
+                      axis=1)
+    ulp = 2.0**-23 * np.abs(points).max()
+    return np.degrees(4 * ulp / np.maximum(shortest, 1e-300)) + 1e-4
 
 
 def surface_of(cube, mode, decimate, path):
@@ -72,6 +96,75 @@ def test_decimation_fewer_better_triangles(cubes, mode, tmp_path):  # noqa: F811
     assert v1 == pytest.approx(v0, rel=1e-9)
     assert a1 == pytest.approx(a0, rel=1e-3)
     assert slivers1 <= 0.5 * slivers0
+    assert np.all(min_angles(p1, t1)
+                  >= SLIVER_ANGLE - single_precision_slack(p1, t1))
+
+
+def reported(output):
+    """(triangles, enclosed volume, area) per surface a log reports, and
+    the triangles left below sliverAngle."""
+    surfaces = [
+        (int(n), float(v), float(a)) for n, v, a in re.findall(
+            r"triangles +: (\d+)(?: \(\d+ extracted\))?\s+"
+            rf"enclosed volume, area +: ({NUMBER}) ({NUMBER})",
+            output,
+        )
+    ]
+    left = [int(n) for n in re.findall(r"slivers +: (\d+) triangles", output)]
+    return surfaces, left
+
+
+@pytest.fixture(scope="module")
+def sphere_splash(tmp_path_factory):
+    """tutorials/sphereSplash's -test run (24 x 24 x 36 cells, 1.2 s: the
+    fall, the impact and the splash) with its surfaces at the defaults
+    (the Allrun's hybridSurface), moved to postProcessing/decimated, and
+    the marching tetrahedra's surfaces of the same times (decimate
+    false)."""
+    case = copy_tutorial("sphereSplash", tmp_path_factory.mktemp("product"))
+    run(["./Allrun", "-test"], case, log="log.Allrun", timeout=900)
+    decimated = (case / "log.hybridSurface").read_text()
+    out = case / "postProcessing"
+    shutil.move(out / "hybridSurface", out / "decimated")
+    (case / "system/tetrahedraDict").write_text(
+        FOAM_HEADER.format("tetrahedraDict") + "decimate false;\n")
+    tetrahedra = run(["hybridSurface", "-noZero", "-dict",
+                      "system/tetrahedraDict"], cwd=case,
+                     log="log.tetrahedra")
+    return case, decimated, tetrahedra.output
+
+
+@pytest.mark.slow
+def test_decimation_no_sliver_on_a_splash(sphere_splash):
+    """The guarantee on a real run's surfaces: no triangle with an angle
+    below sliverAngle (in the files, less the single precision's slack),
+    the log's count of those left 0 at every write time; closed and
+    manifold; the enclosed volume and the area as the marching
+    tetrahedra's (to the log's 8 digits, and 0.1 %); a fifth of their
+    triangles or fewer."""
+    case, decimated, tetrahedra = sphere_splash
+    ours, left = reported(decimated)
+    theirs, _ = reported(tetrahedra)
+    assert len(ours) == len(theirs) == len(SPLASH_TIMES)
+    for t, (n1, v1, a1), (n0, v0, a0) in zip(SPLASH_TIMES, ours, theirs):
+        mesh = meshio.read(
+            case / "postProcessing/decimated" / t / "hybridSurface.vtu")
+        points = mesh.points.astype(float)
+        triangles = mesh.cells_dict["triangle"]
+        angles = min_angles(points, triangles)
+        slack = single_precision_slack(points, triangles)
+        bad, _, _ = mesh_checks(points, triangles)
+        print(f"t = {t}: {n0} -> {n1} triangles, smallest angle "
+              f"{angles.min():.3f} deg, {np.sum(angles < SLIVER_ANGLE)} "
+              f"below {SLIVER_ANGLE} in the file, volume {v1 / v0 - 1:+.1e},"
+              f" area {a1 / a0 - 1:+.4%}, bad edges {bad}")
+        assert np.all(angles >= SLIVER_ANGLE - slack), t
+        assert len(triangles) == n1
+        assert bad == 0
+        assert v1 == pytest.approx(v0, rel=1e-7)
+        assert a1 == pytest.approx(a0, rel=1e-3)
+        assert n1 <= n0 / 5
+    assert left == [0] * len(SPLASH_TIMES)
 
 
 GRID_U = np.array([1.0, 0.0, 0.0])

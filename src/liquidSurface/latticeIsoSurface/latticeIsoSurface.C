@@ -232,7 +232,8 @@ Foam::latticeIsoSurface::latticeIsoSurface
     faceNormals_(),
     pointNormals_(),
     nExtracted_(0),
-    decimationTime_(0)
+    decimationTime_(0),
+    nSlivers_(0)
 {
     const label r = lattice.refinement();
     const pointField& nodePoints = lattice.points();
@@ -357,7 +358,9 @@ Foam::latticeIsoSurface::latticeIsoSurface
     if (decimation && faces_.size())
     {
         cpuTimeCxx timer;
-        surfaceDecimation(*decimation).decimate(points_, faces_, capFaces);
+        surfaceDecimation decimate(*decimation);
+        decimate.decimate(points_, faces_, capFaces);
+        nSlivers_ = decimate.nSlivers();
         decimationTime_ = timer.cpuTimeIncrement();
     }
 

@@ -103,6 +103,9 @@ class latticeIsoSurface
         //- CPU seconds of the decimation
         scalar decimationTime_;
 
+        //- Triangles the decimation left below its sliverAngle
+        label nSlivers_;
+
 
     // Private Member Functions
 
@@ -176,6 +179,13 @@ public:
         scalar decimationTime() const
         {
             return decimationTime_;
+        }
+
+        //- Triangles the decimation left with an angle below its
+        //  sliverAngle (the master's in a parallel run)
+        label nSlivers() const
+        {
+            return nSlivers_;
         }
 
         //- Enclosed volume (divergence theorem)

@@ -29,7 +29,8 @@ const Foam::wordList& Foam::liquidSurface::entries()
     ({
         "field", "refinement", "isoValue", "cloud", "kernelScale",
         "matchVolume", "closeBoundary", "decimate", "decimateTolerance",
-        "minAngle", "writePly", "writeImage", "imageMaxPoints"
+        "minAngle", "sliverAngle", "writePly", "writeImage",
+        "imageMaxPoints"
     });
     return names;
 }
@@ -54,6 +55,7 @@ Foam::liquidSurface::liquidSurface
     decimate_(dict.getOrDefault<bool>("decimate", true)),
     decimateTolerance_(dict.getOrDefault<scalar>("decimateTolerance", 0.02)),
     minAngle_(dict.getOrDefault<scalar>("minAngle", 20)),
+    sliverAngle_(dict.getOrDefault<scalar>("sliverAngle", 10)),
     writePly_(dict.getOrDefault<bool>("writePly", false)),
     surfaceVelocity_(),
     writeImage_(dict.getOrDefault<bool>("writeImage", false)),
@@ -95,6 +97,13 @@ Foam::liquidSurface::liquidSurface
         FatalIOErrorInFunction(dict)
             << "Entry 'minAngle' is " << minAngle_
             << ": it must lie between 0 and 60 (degrees)"
+            << exit(FatalIOError);
+    }
+    if (sliverAngle_ < 0 || sliverAngle_ > 30)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'sliverAngle' is " << sliverAngle_
+            << ": it must lie between 0 and 30 (degrees)"
             << exit(FatalIOError);
     }
     if (kernelScale_ <= 0)
@@ -150,7 +159,10 @@ void Foam::liquidSurface::update
     fraction_ = lattice_->fraction(alpha, matchVolume_);
     cellFraction_ = alpha.primitiveField();
     stepTimes_[3] = timer.cpuTimeIncrement();
-    const surfaceDecimation decimation(decimateTolerance_, minAngle_);
+    const surfaceDecimation decimation
+    (
+        decimateTolerance_, minAngle_, sliverAngle_
+    );
     surface_.reset
     (
         new latticeIsoSurface
@@ -228,6 +240,12 @@ void Foam::liquidSurface::report(Ostream& os) const
     os  << nl
         << "    enclosed volume, area  : " << surf.volume() << ' '
         << surf.area() << endl;
+    if (decimate_ && sliverAngle_ > 0)
+    {
+        os  << "    slivers                : " << surf.nSlivers()
+            << " triangles with an angle below " << sliverAngle_
+            << " degrees" << endl;
+    }
 
     const label nNonHex =
         returnReduce(lat.nonHexActiveCells().size(), sumOp<label>());

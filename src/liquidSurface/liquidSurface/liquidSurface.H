@@ -33,6 +33,7 @@ Usage
     decimate        true;
     decimateTolerance 0.02;
     minAngle        20;
+    sliverAngle     10;
     writePly        false;
     writeImage      false;
     imageMaxPoints  10000000;
@@ -50,6 +51,7 @@ Usage
         decimate     | fewer, better triangles (surfaceDecimation) | no | true
         decimateTolerance | rms distance per local length   | no  | 0.02
         minAngle     | smallest angle [deg] a collapse makes | no  | 20
+        sliverAngle  | smallest angle [deg] left (0: any)   | no  | 10
         writePly     | also exports/<case>/surface_<time>.ply | no | false
         writeImage   | also the lattice as ImageData (.vti) | no  | false
         imageMaxPoints | image size limit (points)          | no  | 1e7
@@ -108,6 +110,7 @@ class liquidSurface
         bool decimate_;
         scalar decimateTolerance_;
         scalar minAngle_;
+        scalar sliverAngle_;
 
         //- Also write the surface with the velocity as PLY
         bool writePly_;

@@ -68,7 +68,8 @@ namespace Foam
 Foam::surfaceDecimation::surfaceDecimation
 (
     const scalar tolerance,
-    const scalar minAngle
+    const scalar minAngle,
+    const scalar sliverAngle
 )
 :
     tolerance_(tolerance),
@@ -77,6 +78,11 @@ Foam::surfaceDecimation::surfaceDecimation
     sliverRelax_(3),
     maxLength_(8),
     flatness_(1e-6),
+    sliverAngle_(sliverAngle),
+    cosSliverAngle_(Foam::cos(degToRad(sliverAngle))),
+    qualityRelax_(10),
+    relax_(1),
+    quality_(false),
     points_(),
     faces_(),
     liveFaces_(),
@@ -90,6 +96,8 @@ Foam::surfaceDecimation::surfaceDecimation
     length_(),
     nCollapses_(0),
     nFlips_(0),
+    nMended_(0),
+    nSlivers_(0),
     star_(),
     nbr_()
 {}
@@ -236,6 +244,48 @@ void Foam::surfaceDecimation::prune(const label i)
 }
 
 
+Foam::labelList Foam::surfaceDecimation::slivers(const scalar cosLimit) const
+{
+    // The live triangles whose smallest angle's cosine is above cosLimit,
+    // ordered by their centres
+    std::vector<std::pair<point, label>> found;
+    forAll(faces_, facei)
+    {
+        const triFace& f = faces_[facei];
+        if
+        (
+            liveFaces_.test(facei)
+         && cosMinAngle(points_[f[0]], points_[f[1]], points_[f[2]])
+          > cosLimit
+        )
+        {
+            found.push_back({f.centre(points_), facei});
+        }
+    }
+    std::sort
+    (
+        found.begin(), found.end(),
+        [](const std::pair<point, label>& x, const std::pair<point, label>& y)
+        {
+            for (direction d = 0; d < 3; ++d)
+            {
+                if (x.first[d] != y.first[d])
+                {
+                    return x.first[d] < y.first[d];
+                }
+            }
+            return false;
+        }
+    );
+    labelList order(found.size());
+    forAll(order, k)
+    {
+        order[k] = found[k].second;
+    }
+    return order;
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::surfaceDecimation::decimate
@@ -249,6 +299,8 @@ void Foam::surfaceDecimation::decimate
     faces_.transfer(faces);
     nCollapses_ = 0;
     nFlips_ = 0;
+    nMended_ = 0;
+    nSlivers_ = 0;
     initialise();
 
     // The planes of the caps at their points
@@ -374,48 +426,14 @@ void Foam::surfaceDecimation::decimate
 
     // The slivers left: their shortest edge collapsed, their longest
     // flipped, or a point of three triangles next to them removed, within
-    // a wider tolerance
-    // (in the order of their centres, independent of numbering)
+    // a wider tolerance (in the order of their centres, independent of
+    // numbering)
     for (label pass = 0; pass < 4; ++pass)
     {
-        std::vector<std::pair<point, label>> slivers;
-        forAll(faces_, facei)
-        {
-            const triFace& f = faces_[facei];
-            if
-            (
-                liveFaces_.test(facei)
-             && cosMinAngle(points_[f[0]], points_[f[1]], points_[f[2]])
-              > cosMinAngle_
-            )
-            {
-                slivers.push_back({f.centre(points_), facei});
-            }
-        }
-        std::sort
-        (
-            slivers.begin(), slivers.end(),
-            [](const std::pair<point, label>& x,
-               const std::pair<point, label>& y)
-            {
-                for (direction d = 0; d < 3; ++d)
-                {
-                    if (x.first[d] != y.first[d])
-                    {
-                        return x.first[d] < y.first[d];
-                    }
-                }
-                return false;
-            }
-        );
         label nChanged = 0;
-        for (const auto& sliver : slivers)
+        for (const label facei : slivers(cosMinAngle_))
         {
-            if
-            (
-                liveFaces_.test(sliver.second)
-             && removeSliver(sliver.second)
-            )
+            if (liveFaces_.test(facei) && removeSliver(facei, sliverRelax_))
             {
                 ++nChanged;
             }
@@ -424,6 +442,13 @@ void Foam::surfaceDecimation::decimate
         {
             break;
         }
+    }
+
+    // The quality pass: no triangle left below sliverAngle where it can
+    // be mended
+    if (sliverAngle_ > 0)
+    {
+        nSlivers_ = mendSlivers();
     }
 
     // The live points in their order, and the live triangles

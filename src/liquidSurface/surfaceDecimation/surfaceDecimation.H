@@ -65,9 +65,36 @@ Description
     flipped, or a point of three triangles beside it merged into a
     neighbour.
 
+    Last, the quality pass (sliverAngle > 0): every triangle with an angle
+    below sliverAngle is mended, within three times the tolerance first
+    and, for those left, within qualityRelax (10) times it: the surface
+    may move that far from the extracted one there (the rms distance of a
+    point from its planes; the flips' diagonals as close), no further.
+    The enclosed volume stays as it was to round-off:
+    - a cap (an angle of 120 degrees or more): its longest edge flipped
+      where the two diagonals' lines lie within the bound, and one end of
+      the new edge moved (on its caps' planes) the least that gives the
+      enclosed volume back;
+    - a needle: its shortest edge collapsed as above, but a triangle round
+      it that was itself below sliverAngle (its normal is noise) need only
+      face the side of the star's mean normal instead of turning less than
+      60 degrees; or a point of three triangles beside it or of its own
+      merged into a neighbour;
+    - else one of its points moved, in the plane of positions that keep
+      the enclosed volume and on its caps' planes, towards the middle of
+      its neighbours or up the gradient of its worst triangle's smallest
+      angle (steps halved until one is taken).
+    A flip or move is taken only if the triangles it changes end with no
+    angle smaller than their smallest before and either fewer of them
+    below sliverAngle or a larger smallest angle; none turns by more than
+    60 degrees (slivers: none turns its back on the star's mean normal).
+    Points on open edges do not move, so on a surface that is not closed
+    the triangles at its rim may stay below sliverAngle.  The triangles
+    left below sliverAngle are counted (nSlivers).
+
 Usage
     \verbatim
-    surfaceDecimation decimation(0.02, 20);
+    surfaceDecimation decimation(0.02, 20, 10);
     decimation.decimate(points, faces, capFaces);
     \endverbatim
 
@@ -75,6 +102,7 @@ SourceFiles
     surfaceDecimation.C
     surfaceDecimationCollapse.C
     surfaceDecimationFlip.C
+    surfaceDecimationQuality.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -129,6 +157,22 @@ private:
         //- Largest distance of the diagonals of a flip, in local lengths
         const scalar flatness_;
 
+        //- Smallest angle [deg] the quality pass leaves (0: no pass)
+        const scalar sliverAngle_;
+
+        //- Its cosine
+        const scalar cosSliverAngle_;
+
+        //- Wider tolerance (factor) of the quality pass
+        const scalar qualityRelax_;
+
+        //- The quality pass's current wider tolerance (factor)
+        scalar relax_;
+
+        //- In the quality pass: a collapse compares the new triangles of
+        //  old slivers with the star's mean normal
+        bool quality_;
+
         //- Points (merged ones dead)
         pointField points_;
 
@@ -159,9 +203,12 @@ private:
         //- The planes of the caps each point lies on
         List<DynamicList<vector4>> pointPlanes_;
 
-        //- Collapses and flips done
+        //- Collapses and flips done, operations of the quality pass,
+        //  triangles left below sliverAngle
         label nCollapses_;
         label nFlips_;
+        label nMended_;
+        label nSlivers_;
 
         //- Scratch: the triangles round a pair (triangle, its point of
         //  the pair), the neighbours of a point
@@ -203,6 +250,31 @@ private:
         //- The same plane (to round-off)
         static bool samePlane(const vector4& p, const vector4& q);
 
+        //- The triangles round edge (a, b) in star_, the cap planes of
+        //  its points in planes_ and the new point v of its collapse;
+        //  false if none
+        bool collapsePoint
+        (
+            const label a,
+            const label b,
+            const label f0,
+            const label f1,
+            point& v
+        );
+
+        //- Whether collapsing edge (a, b) (triangles f0, f1, other points
+        //  c, d) into v keeps the edges short, the triangles unturned and
+        //  no worse, and the link condition
+        bool collapseKeeps
+        (
+            const label a,
+            const label b,
+            const label f0,
+            const label f1,
+            const point& v,
+            const scalar length
+        );
+
         //- Try to collapse edge (a, b) into a's place, within relax times
         //  the tolerance; true if done
         bool collapse(const label a, const label b, const scalar relax);
@@ -212,8 +284,9 @@ private:
         bool flip(const label a, const label b, const scalar relax);
 
         //- Try to remove a triangle whose smallest angle is below
-        //  minAngle (within sliverRelax times the tolerance); true if done
-        bool removeSliver(const label facei);
+        //  minAngle (sliverAngle in the quality pass) within relax times
+        //  the tolerance; true if done
+        bool removeSliver(const label facei, const scalar relax);
 
         //- The two live triangles on edge (a, b), false if not two
         bool edgeFaces(const label a, const label b, label& f0, label& f1)
@@ -222,14 +295,74 @@ private:
         //- Drop the dead triangles from point i's list
         void prune(const label i);
 
+        //- The live triangles with a smallest angle whose cosine is above
+        //  cosLimit, in the order of their centres
+        labelList slivers(const scalar cosLimit) const;
+
+        //- The quality pass: mend the triangles with an angle below
+        //  sliverAngle; the number left
+        label mendSlivers();
+
+        //- Try to mend triangle facei; true if done
+        bool mendSliver(const label facei);
+
+        //- The least move x from o (to target with the target, else the
+        //  shortest) on planes_ that makes volumeNormal.x = volume6;
+        //  false if there is none
+        bool inPlane
+        (
+            const vector& target,
+            const point& o,
+            const vector& volumeNormal,
+            const scalar volume6,
+            vector& x
+        ) const;
+
+        //- Try to flip the longest edge (a, b) of a cap, moving one end
+        //  of the new edge to keep the volume; true if done
+        bool flipCap(const label a, const label b);
+
+        //- Try to move point p towards the middle of its neighbours, in
+        //  the plane that keeps the volume; true if done
+        bool relocate(const label p);
+
+        //- Move point p to v (within the quality pass's bound) if its
+        //  triangles stay unturned and get better than the worst cosine
+        //  before, given with the number below sliverAngle; true if done
+        bool moveBetter
+        (
+            const label p,
+            const point& v,
+            const scalar worstBefore,
+            const label nBadBefore
+        );
+
+        //- The worst cosine of the smallest angle round point p, and the
+        //  number of its triangles below sliverAngle
+        scalar starQuality(const label p, label& nBad) const;
+
+        //- A triangle's area normal (twice its area) with point p at x
+        vector normalWith
+        (
+            const triFace& f,
+            const label p,
+            const point& x
+        ) const;
+
 
 public:
 
     // Constructors
 
-        //- Settings: the tolerance (rms distance per local length) and the
-        //  smallest angle [deg] of new triangles
-        surfaceDecimation(const scalar tolerance, const scalar minAngle);
+        //- Settings: the tolerance (rms distance per local length), the
+        //  smallest angle [deg] of new triangles and the smallest angle
+        //  [deg] the quality pass leaves (0: no quality pass)
+        surfaceDecimation
+        (
+            const scalar tolerance,
+            const scalar minAngle,
+            const scalar sliverAngle
+        );
 
 
     // Member Functions
@@ -251,6 +384,24 @@ public:
         label nFlips() const
         {
             return nFlips_;
+        }
+
+        //- Operations of the quality pass
+        label nMended() const
+        {
+            return nMended_;
+        }
+
+        //- Triangles left with an angle below sliverAngle
+        label nSlivers() const
+        {
+            return nSlivers_;
+        }
+
+        //- Wider tolerance (factor) of the quality pass
+        scalar qualityRelax() const
+        {
+            return qualityRelax_;
         }
 
         //- Cosine of the smallest angle of a triangle (1: no area)

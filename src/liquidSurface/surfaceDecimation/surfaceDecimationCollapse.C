@@ -16,37 +16,15 @@ License
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-bool Foam::surfaceDecimation::collapse
+bool Foam::surfaceDecimation::collapsePoint
 (
     const label a,
     const label b,
-    const scalar relax
+    const label f0,
+    const label f1,
+    point& v
 )
 {
-    if (locked_.test(a) || locked_.test(b))
-    {
-        return false;
-    }
-    label f0 = -1, f1 = -1;
-    if (!edgeFaces(a, b, f0, f1))
-    {
-        return false;
-    }
-    const triFace& t0 = faces_[f0];
-    const triFace& t1 = faces_[f1];
-    const label c = t0[0] + t0[1] + t0[2] - a - b;
-    const label d = t1[0] + t1[1] + t1[2] - a - b;
-    if
-    (
-        c == d
-     || pointFaces_[c].size() < 4
-     || pointFaces_[d].size() < 4
-     || pointFaces_[a].size() + pointFaces_[b].size() < 7
-    )
-    {
-        return false;
-    }
-
     // The triangles round the pair: a's, then b's without a
     star_.clear();
     for (const label facei : pointFaces_[a])
@@ -129,27 +107,46 @@ bool Foam::surfaceDecimation::collapse
     {
         return false;
     }
-    const point v = o + x;
+    v = o + x;
+    return true;
+}
 
-    const scalar length = min(length_[a], length_[b]);
-    const scalar tol2 = sqr(relax*tolerance_*length);
-    if (error(a, v) > tol2 || error(b, v) > tol2)
-    {
-        return false;
-    }
 
+bool Foam::surfaceDecimation::collapseKeeps
+(
+    const label a,
+    const label b,
+    const label f0,
+    const label f1,
+    const point& v,
+    const scalar length
+)
+{
     // No edge longer than maxLength local lengths, no triangle turned by
-    // more than 60 degrees (a triangle of no area may turn any way), no
-    // new sliver
+    // more than 60 degrees (a triangle of no area may turn any way; in the
+    // quality pass a sliver, whose normal is noise, need only face the
+    // side of the star's mean normal), no new sliver
     const scalar maxLength2 = sqr(maxLength_*length);
     scalar oldCos = -1;
+    vector starNormal = Zero;
+    if (quality_)
+    {
+        for (const labelPair& fk : star_)
+        {
+            const triFace& f = faces_[fk.first()];
+            starNormal +=
+                (points_[f[1]] - points_[f[0]])
+              ^ (points_[f[2]] - points_[f[0]]);
+        }
+    }
     for (const labelPair& fk : star_)
     {
         const triFace& f = faces_[fk.first()];
         const point& x0 = points_[f[0]];
         const point& x1 = points_[f[1]];
         const point& x2 = points_[f[2]];
-        oldCos = max(oldCos, cosMinAngle(x0, x1, x2));
+        const scalar cosOld = cosMinAngle(x0, x1, x2);
+        oldCos = max(oldCos, cosOld);
         if (fk.first() == f0 || fk.first() == f1)
         {
             continue;
@@ -164,7 +161,14 @@ bool Foam::surfaceDecimation::collapse
         const vector nOld = (x1 - x0) ^ (x2 - x0);
         const vector nNew = (y - v) ^ (z - v);
         const scalar magOld = mag(nOld);
-        if
+        if (quality_ && cosOld > cosSliverAngle_)
+        {
+            if ((nNew & starNormal) <= 0)
+            {
+                return false;
+            }
+        }
+        else if
         (
             magOld > SMALL*magSqr(x1 - x0)
          && (nNew & nOld) <= 0.5*mag(nNew)*magOld
@@ -193,6 +197,10 @@ bool Foam::surfaceDecimation::collapse
     }
 
     // Link condition: a and b have no common neighbour but c and d
+    const triFace& t0 = faces_[f0];
+    const triFace& t1 = faces_[f1];
+    const label c = t0[0] + t0[1] + t0[2] - a - b;
+    const label d = t1[0] + t1[1] + t1[2] - a - b;
     nbr_.clear();
     for (const label facei : pointFaces_[a])
     {
@@ -213,6 +221,56 @@ bool Foam::surfaceDecimation::collapse
                 return false;
             }
         }
+    }
+    return true;
+}
+
+
+bool Foam::surfaceDecimation::collapse
+(
+    const label a,
+    const label b,
+    const scalar relax
+)
+{
+    if (locked_.test(a) || locked_.test(b))
+    {
+        return false;
+    }
+    label f0 = -1, f1 = -1;
+    if (!edgeFaces(a, b, f0, f1))
+    {
+        return false;
+    }
+    const triFace& t0 = faces_[f0];
+    const triFace& t1 = faces_[f1];
+    const label c = t0[0] + t0[1] + t0[2] - a - b;
+    const label d = t1[0] + t1[1] + t1[2] - a - b;
+    if
+    (
+        c == d
+     || pointFaces_[c].size() < 4
+     || pointFaces_[d].size() < 4
+     || pointFaces_[a].size() + pointFaces_[b].size() < 7
+    )
+    {
+        return false;
+    }
+
+    point v;
+    if (!collapsePoint(a, b, f0, f1, v))
+    {
+        return false;
+    }
+    const scalar length = min(length_[a], length_[b]);
+    const scalar tol2 = sqr(relax*tolerance_*length);
+    if
+    (
+        error(a, v) > tol2 || error(b, v) > tol2
+     || !collapseKeeps(a, b, f0, f1, v, length)
+    )
+    {
+        return false;
     }
 
     // Collapse b into a

@@ -106,14 +106,19 @@ bool Foam::surfaceDecimation::flip
 
 bool Foam::surfaceDecimation::removeSliver
 (
-    const label facei
+    const label facei,
+    const scalar relax
 )
 {
     const triFace f = faces_[facei];
     const point& x0 = points_[f[0]];
     const point& x1 = points_[f[1]];
     const point& x2 = points_[f[2]];
-    if (cosMinAngle(x0, x1, x2) <= cosMinAngle_)
+    if
+    (
+        cosMinAngle(x0, x1, x2)
+     <= (quality_ ? cosSliverAngle_ : cosMinAngle_)
+    )
     {
         return false;
     }
@@ -131,8 +136,8 @@ bool Foam::surfaceDecimation::removeSliver
     const label sb = f[(shortest + 1) % 3];
     if
     (
-        collapse(sa, sb, sliverRelax_)
-     || flip(f[longest], f[(longest + 1) % 3], sliverRelax_)
+        collapse(sa, sb, relax)
+     || flip(f[longest], f[(longest + 1) % 3], relax)
     )
     {
         return true;
@@ -156,7 +161,7 @@ bool Foam::surfaceDecimation::removeSliver
         }
         for (const label p : g)
         {
-            if (p != c && collapse(p, c, sliverRelax_))
+            if (p != c && collapse(p, c, relax))
             {
                 return true;
             }
