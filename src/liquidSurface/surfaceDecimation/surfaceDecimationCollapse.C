@@ -122,60 +122,15 @@ bool Foam::surfaceDecimation::collapseKeeps
     const scalar length
 )
 {
-    // No edge longer than maxLength local lengths, no triangle turned by
-    // more than 60 degrees (a triangle of no area may turn any way; in the
-    // quality pass a sliver, whose normal is noise, need only face the
-    // side of the star's mean normal), no new sliver
-    const scalar maxLength2 = sqr(maxLength_*length);
+    // No new sliver: no new triangle with an angle below minAngle that is
+    // worse than the worst before (the test that refuses most, first)
     scalar oldCos = -1;
-    vector starNormal = Zero;
-    if (quality_)
-    {
-        for (const labelPair& fk : star_)
-        {
-            const triFace& f = faces_[fk.first()];
-            starNormal +=
-                (points_[f[1]] - points_[f[0]])
-              ^ (points_[f[2]] - points_[f[0]]);
-        }
-    }
     for (const labelPair& fk : star_)
     {
         const triFace& f = faces_[fk.first()];
-        const point& x0 = points_[f[0]];
-        const point& x1 = points_[f[1]];
-        const point& x2 = points_[f[2]];
-        const scalar cosOld = cosMinAngle(x0, x1, x2);
-        oldCos = max(oldCos, cosOld);
-        if (fk.first() == f0 || fk.first() == f1)
-        {
-            continue;
-        }
-        const label i = where(f, fk.second());
-        const point& y = points_[f[(i + 1) % 3]];
-        const point& z = points_[f[(i + 2) % 3]];
-        if (magSqr(y - v) > maxLength2 || magSqr(z - v) > maxLength2)
-        {
-            return false;
-        }
-        const vector nOld = (x1 - x0) ^ (x2 - x0);
-        const vector nNew = (y - v) ^ (z - v);
-        const scalar magOld = mag(nOld);
-        if (quality_ && cosOld > cosSliverAngle_)
-        {
-            if ((nNew & starNormal) <= 0)
-            {
-                return false;
-            }
-        }
-        else if
-        (
-            magOld > SMALL*magSqr(x1 - x0)
-         && (nNew & nOld) <= 0.5*mag(nNew)*magOld
-        )
-        {
-            return false;
-        }
+        oldCos =
+            max(oldCos, cosMinAngle(points_[f[0]], points_[f[1]],
+            points_[f[2]]));
     }
     const scalar floorCos = max(cosMinAngle_, oldCos);
     for (const labelPair& fk : star_)
@@ -190,6 +145,59 @@ bool Foam::surfaceDecimation::collapseKeeps
         (
             cosMinAngle(v, points_[f[(i + 1) % 3]], points_[f[(i + 2) % 3]])
           > floorCos
+        )
+        {
+            return false;
+        }
+    }
+
+    // No edge longer than maxLength local lengths, no triangle turned by
+    // more than 60 degrees (a triangle of no area may turn any way; in the
+    // quality pass a sliver, whose normal is noise, need only face the
+    // side of the star's mean normal)
+    const scalar maxLength2 = sqr(maxLength_*length);
+    vector starNormal = Zero;
+    if (quality_)
+    {
+        for (const labelPair& fk : star_)
+        {
+            const triFace& f = faces_[fk.first()];
+            starNormal +=
+                (points_[f[1]] - points_[f[0]])
+              ^ (points_[f[2]] - points_[f[0]]);
+        }
+    }
+    for (const labelPair& fk : star_)
+    {
+        if (fk.first() == f0 || fk.first() == f1)
+        {
+            continue;
+        }
+        const triFace& f = faces_[fk.first()];
+        const point& x0 = points_[f[0]];
+        const point& x1 = points_[f[1]];
+        const point& x2 = points_[f[2]];
+        const label i = where(f, fk.second());
+        const point& y = points_[f[(i + 1) % 3]];
+        const point& z = points_[f[(i + 2) % 3]];
+        if (magSqr(y - v) > maxLength2 || magSqr(z - v) > maxLength2)
+        {
+            return false;
+        }
+        const vector nOld = (x1 - x0) ^ (x2 - x0);
+        const vector nNew = (y - v) ^ (z - v);
+        const scalar magOld = mag(nOld);
+        if (quality_ && cosMinAngle(x0, x1, x2) > cosSliverAngle_)
+        {
+            if ((nNew & starNormal) <= 0)
+            {
+                return false;
+            }
+        }
+        else if
+        (
+            magOld > SMALL*magSqr(x1 - x0)
+         && (nNew & nOld) <= 0.5*mag(nNew)*magOld
         )
         {
             return false;
