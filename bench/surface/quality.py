@@ -11,9 +11,14 @@ of the same times (--before, e.g. the run with decimate false):
   opposite orientation);
 - VTK's flying edges (vtkFlyingEdges3D) on the .vti, the same lattice on a
   uniform mesh, at the same iso-value: its triangles and area (the image
-  is padded with one layer of zeros, so its surface is closed too).
+  is padded with one layer of zeros, so its surface is closed too);
+- with --before: how far the surface lies from the one before, the
+  largest distance of its points and of its triangles' centres from the
+  nearest triangle before, in fine spacings (the .vti's spacing; in
+  length units without it).
 
-Needs vtk in build/venv (pip install vtk; the bench only).
+Needs vtk in build/venv (pip install vtk; the bench only) and scipy
+(bench/requirements.txt).
 
     build/venv/bin/python bench/surface/quality.py CASE \\
         [--surface hybridSurface] [--before hybridSurfaceMT] [--iso 0.5]
@@ -21,6 +26,7 @@ Needs vtk in build/venv (pip install vtk; the bench only).
 
 import argparse
 import json
+import re
 from pathlib import Path
 
 import meshio
@@ -54,6 +60,63 @@ def triangle_stats(points, tri):
     np.add.at(orientation, inverse.ravel(), sign)
     bad = int(np.sum((count != 2) | (orientation != 0)))
     return min_angle, aspect, 0.5 * area2.sum(), volume, bad
+
+
+def closest_distance(x, a, b, c):
+    """Distance of points x from triangles (a, b, c), row by row: the
+    nearest point of each triangle is in its face, on an edge or a corner,
+    told by the barycentric coordinates of x's projection."""
+    ab, ac = b - a, c - a
+    d1 = np.einsum("ij,ij->i", ab, x - a)
+    d2 = np.einsum("ij,ij->i", ac, x - a)
+    d3 = np.einsum("ij,ij->i", ab, x - b)
+    d4 = np.einsum("ij,ij->i", ac, x - b)
+    d5 = np.einsum("ij,ij->i", ab, x - c)
+    d6 = np.einsum("ij,ij->i", ac, x - c)
+    va, vb, vc = d3 * d6 - d5 * d4, d5 * d2 - d1 * d6, d1 * d4 - d3 * d2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        total = va + vb + vc
+        nearest = a + ab * (vb / total)[:, None] + ac * (vc / total)[:, None]
+        cases = [
+            ((va <= 0) & (d4 >= d3) & (d5 >= d6),
+             b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)))[:, None]),
+            ((vb <= 0) & (d2 >= 0) & (d6 <= 0),
+             a + ac * (d2 / (d2 - d6))[:, None]),
+            ((vc <= 0) & (d1 >= 0) & (d3 <= 0),
+             a + ab * (d1 / (d1 - d3))[:, None]),
+            ((d6 >= 0) & (d5 <= d6), c),
+            ((d3 >= 0) & (d4 <= d3), b),
+            ((d1 <= 0) & (d2 <= 0), a),
+        ]
+    for where, point in cases:
+        nearest[where] = point[where]
+    bad = ~np.all(np.isfinite(nearest), axis=1)
+    nearest[bad] = a[bad]
+    return np.linalg.norm(x - nearest, axis=1)
+
+
+def distance_from(x, points, tri, k=24):
+    """Distance of points x from a triangle surface: the nearest of the k
+    triangles with the nearest centres."""
+    from scipy.spatial import cKDTree
+
+    _, near = cKDTree(points[tri].mean(axis=1)).query(x, k=k)
+    best = np.full(len(x), np.inf)
+    for j in range(k):
+        t = tri[near[:, j]]
+        best = np.minimum(best, closest_distance(
+            x, points[t[:, 0]], points[t[:, 1]], points[t[:, 2]]))
+    return best
+
+
+def image_spacing(vti):
+    """The .vti's spacing (its first component), None without the file."""
+    if not vti.is_file():
+        return None
+    with open(vti, "rb") as f:
+        head = f.read(4096).decode("latin-1")
+    match = re.search(r'Spacing="(\S+)', head)
+    return float(match.group(1)) if match else None
 
 
 def flying_edges(vti, iso):
@@ -103,6 +166,13 @@ def describe(name, points, tri):
     }
 
 
+def moved(s):
+    """The largest distances from the surface before, if measured."""
+    if "moved_points" not in s:
+        return ""
+    return f"{s['moved_points']:.3f} / {s['moved_centres']:.3f}"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("case", type=Path)
@@ -122,12 +192,19 @@ def main():
         row = {"time": d.name,
                "after": describe("after", mesh.points.astype(float),
                                  mesh.cells_dict["triangle"])}
+        vti = d / "hybridSurfaceLattice.vti"
         if args.before:
             b = args.case / "postProcessing" / args.before / d.name
             mb = meshio.read(b / "hybridSurface.vtu")
             row["before"] = describe("before", mb.points.astype(float),
                                      mb.cells_dict["triangle"])
-        vti = d / "hybridSurfaceLattice.vti"
+            pb, tb = mb.points.astype(float), mb.cells_dict["triangle"]
+            p, t = mesh.points.astype(float), mesh.cells_dict["triangle"]
+            h = image_spacing(vti) or image_spacing(b / vti.name) or 1.0
+            row["after"]["moved_points"] = float(
+                distance_from(p, pb, tb).max() / h)
+            row["after"]["moved_centres"] = float(
+                distance_from(p[t].mean(axis=1), pb, tb).max() / h)
         if vti.is_file():
             n, area, volume, bad = flying_edges(vti, args.iso)
             row["flyingEdges"] = {"triangles": n, "area": area,
@@ -136,8 +213,8 @@ def main():
 
     print("| time | surface | triangles | x flying edges | min angle | "
           "< 10 deg | < 20 deg | aspect p99 / max | area change | "
-          "volume change | bad edges |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+          "volume change | bad edges | moved: points / centres |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for row in rows:
         fe = row.get("flyingEdges")
         ref = row.get("before", row["after"])
@@ -149,15 +226,15 @@ def main():
             print(f"| {row['time']} | {key} | {s['triangles']} | {ratio} | "
                   f"{s['min_angle']:.2f} | {s['below_10deg']:.1%} | "
                   f"{s['below_20deg']:.1%} | {s['aspect_p99']:.1f} / "
-                  f"{s['aspect_max']:.0f} | "
+                  f"{s['aspect_max']:.3g} | "
                   f"{s['area'] / ref['area'] - 1:+.4%} | "
                   f"{s['volume'] / ref['volume'] - 1:+.2e} | "
-                  f"{s['bad_edges']} |")
+                  f"{s['bad_edges']} | {moved(s)} |")
         if fe:
             print(f"| {row['time']} | flying edges | {fe['triangles']} | 1 |"
                   f" | | | | {fe['area'] / ref['area'] - 1:+.4%} | "
                   f"{fe['volume'] / ref['volume'] - 1:+.2e} | "
-                  f"{fe['bad_edges']} |")
+                  f"{fe['bad_edges']} | |")
     if args.json:
         args.json.write_text(json.dumps(rows, indent=1))
 
