@@ -371,9 +371,10 @@ def test_utility_writes_every_time(surface_case):
         ("isoValue 1.5;\n", r"Entry 'isoValue' is 1\.5"),
         ("writeImage true;\nimageMaxPoints 0;\n",
          r"Entry 'imageMaxPoints' is 0"),
+        ("sliverAngle 40;\n", r"Entry 'sliverAngle' is 40"),
     ],
     ids=["unknown field", "refinement below 1", "isoValue outside (0, 1)",
-         "imageMaxPoints below 1"],
+         "imageMaxPoints below 1", "sliverAngle above 30"],
 )
 def test_utility_bad_settings(surface_case, settings, message):
     """Bad entries: an OpenFOAM fatal IO error naming the entry and the
