@@ -269,3 +269,87 @@ def test_absorb_on_impact_puts_the_spray_that_hits_a_wall_back(tmp_path):
     # particle bounces on and hits again
     assert hits[1] < hits[0]
     assert 0 < total[1] < total[0]
+
+
+def ball_by_side_walls(root, cloud_file, end_time=0.06):
+    """The 2D ball of bench/splashStudy on 32 x 48 with a cloud to
+    end_time: the particles' volume within two cells of a side wall and
+    above 0.2 m (the crown reaches the walls at about 0.03 s at 0.17 m), as
+    a share of the ball's area, its volume-weighted upward velocity, the
+    log and the ledger's last drift."""
+    from hybridcases import ball
+
+    case = ball.make_case(root, 32, 0.25, cloud=cloud_file)
+    control = FoamCase(case).control_dict
+    control["endTime"] = end_time
+    control["writeInterval"] = end_time
+    control["writeFormat"] = "ascii"
+    out = run(["hybridInterFoam"], case).output
+    cloud = case / f"{end_time:g}" / "lagrangian" / "sphCloud"
+    xy = np.array([(float(x), float(y)) for x, y in re.findall(
+        r"^\((\S+) (\S+) \S+\) \d+$", (cloud / "positions").read_text(),
+        flags=re.M)])
+    vectors = np.array([[float(v) for v in u] for u in re.findall(
+        r"^\((\S+) (\S+) (\S+)\)$", (cloud / "U").read_text(),
+        flags=re.M)])
+    volume = np.asarray(FoamFile(cloud / "volume")[None], dtype=float)
+    assert len(xy) == len(vectors) == len(volume)
+    band = 2 * ball.WIDTH / 32
+    near = ((xy[:, 0] < band) | (xy[:, 0] > ball.WIDTH - band)) \
+        & (xy[:, 1] > 0.2)
+    share = float(volume[near].sum()) / ball.DEPTH / ball.AREA
+    uy = float((volume[near] * vectors[near, 1]).sum()
+               / volume[near].sum()) if near.any() else 0.0
+    drift = float(re.findall(r"drift\s+(\S+)", out)[-1])
+    return share, uy, out, drift
+
+
+@pytest.mark.slow
+def test_jet_split_runs_the_spray_up_the_walls(tmp_path):
+    """wallImpact jetSplit: spray that meets a side wall splits as a jet
+    on a plate and most of it runs up the wall at its impact speed, as
+    stock interFoam's sheet does on the same grid (0.18 A above 0.2 m by
+    the walls at 0.06 s, rising at 2.5 m/s; bench/splashStudy/
+    results_wallRunUp); reflected with the default restitution it falls
+    back (none there).  The split keeps the volume: the ledger drifts no
+    more than with reflection."""
+    default = PROJECT / "etc" / "caseDicts" / "sphCloudProperties"
+    jet = tmp_path / "jetSplit"
+    text = default.read_text()
+    assert text.count("restitution     0.5;") == 1
+    jet.write_text(text.replace(
+        "restitution     0.5;",
+        "restitution     0.5;\n    wallImpact      jetSplit;"))
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    share_r, uy_r, out_r, drift_r = ball_by_side_walls(tmp_path / "a",
+                                                       default)
+    share_j, uy_j, out_j, drift_j = ball_by_side_walls(tmp_path / "b", jet)
+    print(f"by the side walls above 0.2 m at 0.06 s: reflect {share_r:.3f} A"
+          f" (u_y {uy_r:+.2f}), jetSplit {share_j:.3f} A (u_y {uy_j:+.2f});"
+          f" drift {drift_r:.3e} and {drift_j:.3e} m^3")
+    assert "particles split at walls" in out_j
+    assert "particles split at walls" not in out_r
+    assert share_r < 0.01
+    assert share_j > 0.05 and uy_j > 1.0
+    assert abs(drift_j) <= 1.5 * abs(drift_r) + 1e-12
+
+
+def test_wall_impact_must_be_known(tmp_path):
+    """A wallImpact that is neither reflect nor jetSplit is refused,
+    naming the entry."""
+    from hybridcases import ball
+
+    cloud = tmp_path / "cloud"
+    cloud.write_text((PROJECT / "etc" / "caseDicts" /
+                      "sphCloudProperties").read_text().replace(
+        "restitution     0.5;",
+        "restitution     0.5;\n    wallImpact      splash;"))
+    (tmp_path / "c").mkdir()
+    case = ball.make_case(tmp_path / "c", 16, 0.25, cloud=cloud)
+    FoamCase(case).control_dict["endTime"] = 0.001
+    res = run(["hybridInterFoam"], case, check=False)
+    assert res.returncode != 0
+    assert "FOAM FATAL IO ERROR" in res.output
+    assert "wallImpact" in res.output and "jetSplit" in res.output
+    assert "sphCloudProperties" in res.output

@@ -64,7 +64,7 @@ void Foam::sphCloud::readProperties()
     checkEntries
     (
         solDict,
-        {"restitution", "boundAlpha", "boundAlphaTolerance"}
+        {"restitution", "wallImpact", "boundAlpha", "boundAlphaTolerance"}
     );
     checkEntries(cpDict, {"rho0"});
 
@@ -83,6 +83,15 @@ void Foam::sphCloud::readProperties()
             << "Entry 'restitution' must lie in [0, 1], found "
             << restitution_ << exit(FatalIOError);
     }
+
+    const word impact(solDict.getOrDefault<word>("wallImpact", "reflect"));
+    if (impact != "reflect" && impact != "jetSplit")
+    {
+        FatalIOErrorInFunction(solDict)
+            << "Entry 'wallImpact' must be reflect or jetSplit, found "
+            << impact << exit(FatalIOError);
+    }
+    jetSplit_ = (impact == "jetSplit");
 }
 
 
@@ -275,6 +284,8 @@ Foam::sphCloud::sphCloud
     subModels_(),
     rho0_(0),
     restitution_(0),
+    jetSplit_(false),
+    nSplit_(0),
     outflowVolume_(0),
     nOutflow_(0),
     subModelProperties_(),
@@ -438,6 +449,7 @@ Foam::scalar Foam::sphCloud::moveParticles
 
     sphParcel::trackingData td(*this, restitution_);
     td.setEndVelocity(endVelocity);
+    td.setJetSplit(jetSplit_);
 
     // The normal impulses the particles give the boundary faces
     scalarField wallImpulse(mesh_.nBoundaryFaces(), Zero);
@@ -452,6 +464,15 @@ Foam::scalar Foam::sphCloud::moveParticles
     }
 
     Cloud<sphParcel>::move(*this, td, dt);
+
+    // The particles split off at walls join the cloud where they were made
+    // (they move from the next step on)
+    for (sphParcel* p : td.splits())
+    {
+        addParticle(p);
+    }
+    nSplit_ = returnReduce(td.splits().size(), sumOp<label>());
+    td.splits().clear();
 
     setImpactPressure(wallImpulse, dt);
 
@@ -469,6 +490,12 @@ Foam::scalar Foam::sphCloud::moveParticles
                 << " could not be put out of a body (its surface beyond a"
                 << " wall of the mesh)" << endl;
         }
+    }
+
+    if (nSplit_)
+    {
+        Info<< "Cloud " << name() << ": " << nSplit_ << " particles split"
+            << " at walls (wallImpact jetSplit)" << endl;
     }
 
     const label nStalled = returnReduce(td.nStalled(), sumOp<label>());

@@ -56,6 +56,7 @@ Usage
     solution
     {
         restitution     0.5;   // wall-normal coefficient of restitution
+        wallImpact      reflect;  // or jetSplit (restitution unused)
     }
 
     constantProperties
@@ -79,6 +80,7 @@ Usage
         active       | evolve the cloud                   | no       | true
         solution     | solution controls                  | if active |
         restitution  | wall restitution in [0, 1] (solution) | if active |
+        wallImpact   | reflect or jetSplit (solution) | no | reflect
         constantProperties | particle properties          | if active |
         rho0         | density [kg/m^3] (constantProperties) | if active |
         subModels    | sub-model selections               | if active |
@@ -151,6 +153,13 @@ class sphCloud
 
         //- Wall restitution coefficient
         scalar restitution_;
+
+        //- Wall impacts split the particles as jets split on a plate
+        //  (solution wallImpact jetSplit) instead of reflecting them
+        bool jetSplit_;
+
+        //- Particles split off at walls in the last move (all processors)
+        label nSplit_;
 
         //- Cumulative volume left through open patches, all processors
         scalar outflowVolume_;

@@ -18,6 +18,7 @@ License
 #include "symmetryPlanePolyPatch.H"
 #include "transform.H"
 #include "sphBodyInteractionModel.H"
+#include "plicReconstruction.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -25,6 +26,9 @@ namespace Foam
 {
     defineTemplateTypeNameAndDebug(Cloud<sphParcel>, 0);
 }
+
+
+const Foam::scalar Foam::sphParcel::minSplitShare = 0.05;
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -44,7 +48,8 @@ Foam::sphParcel::trackingData::trackingData
     wallImpulse_(nullptr),
     nBodyHits_(0),
     nBodyStuck_(0),
-    nStalled_(0)
+    nStalled_(0),
+    jetSplit_(false)
 {
     if (restitution_ < 0 || restitution_ > 1)
     {
@@ -212,12 +217,87 @@ void Foam::sphParcel::hitProcessorPatch(Cloud<sphParcel>&, trackingData& td)
 }
 
 
+bool Foam::sphParcel::splitOnWall(const vector& nw, trackingData& td)
+{
+    const scalar Un = U_ & nw;
+    const vector Ut(U_ - Un*nw);
+    const scalar speed = mag(U_);
+    const scalar cosBeta = speed > VSMALL ? mag(Ut)/speed : 0;
+
+    // The jet's shares along the plate: (1 + cos beta)/2 forwards, the
+    // rest backwards, both at the jet's speed (momentum along the wall
+    // kept, the normal momentum given to the wall).  Grazing impacts
+    // (backward share below minSplitShare) and impacts without a direction
+    // along the wall leave the tangential velocity alone, as restitution 0
+    const scalar backward = 0.5*(1 - cosBeta);
+    if (Un <= 0 || backward < minSplitShare || mag(Ut) < SMALL*speed)
+    {
+        return false;
+    }
+    const vector t(Ut/mag(Ut));
+
+    // The end-of-step velocity turns along its own tangent, with the same
+    // shares (the volume is split once)
+    vector UEndForward(UEnd_);
+    vector UEndBackward(UEnd_);
+    if (td.endVelocity())
+    {
+        const scalar UEndn = UEnd_ & nw;
+        const vector UEndt(UEnd_ - max(UEndn, scalar(0))*nw);
+        const scalar UEndSpeed = mag(UEnd_);
+        const vector tEnd
+        (
+            mag(UEndt) > SMALL*UEndSpeed ? UEndt/mag(UEndt) : t
+        );
+        UEndForward = UEndSpeed*tEnd;
+        UEndBackward = -UEndSpeed*tEnd;
+        td.addWallImpulse
+        (
+            face() - mesh().nInternalFaces(),
+            rho_*volume_*max(UEndn, scalar(0))
+        );
+    }
+    else
+    {
+        td.addWallImpulse(face() - mesh().nInternalFaces(), rho_*volume_*Un);
+    }
+
+    sphParcel* back = new sphParcel(*this);
+    back->volume_ = backward*volume_;
+    back->U_ = -speed*t;
+    back->UEnd_ = td.endVelocity() ? UEndBackward : back->U_;
+    // A tag of its own, from its parent's and the time step
+    back->originId_ = plicReconstruction::randomSeed
+    (
+        originId_,
+        mesh().time().timeIndex()
+    );
+    td.addSplit(back);
+
+    volume_ *= 1 - backward;
+    U_ = speed*t;
+    if (td.endVelocity())
+    {
+        UEnd_ = UEndForward;
+    }
+
+    return true;
+}
+
+
 void Foam::sphParcel::hitWallPatch(Cloud<sphParcel>&, trackingData& td)
 {
     // Unit normal of the wall face, out of the domain
     const vector nw = normal();
 
-    const scalar e = td.restitution();
+    if (td.jetSplit() && splitOnWall(nw, td))
+    {
+        return;
+    }
+
+    // A jet does not bounce: impacts that do not split lose their normal
+    // velocity
+    const scalar e = td.jetSplit() ? 0 : td.restitution();
     const scalar Un = U_ & nw;
 
     // Only a particle moving into the wall is reflected; one already moving

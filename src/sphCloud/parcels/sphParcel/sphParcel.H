@@ -195,6 +195,14 @@ public:
             //  face hits without progress (sphParcel::move)
             label nStalled_;
 
+            //- Wall impacts split the particle as a jet splits on a plate
+            //  (the cloud's wallImpact jetSplit) instead of reflecting it
+            bool jetSplit_;
+
+            //- The particles split off at walls in this move, for the
+            //  cloud to add after it (owned until then)
+            DynamicList<sphParcel*> splits_;
+
 
     public:
 
@@ -298,6 +306,30 @@ public:
                 return nStalled_;
             }
 
+            //- Whether wall impacts split the particle (jetSplit)
+            bool jetSplit() const
+            {
+                return jetSplit_;
+            }
+
+            void setJetSplit(const bool b)
+            {
+                jetSplit_ = b;
+            }
+
+            //- Keep a particle split off at a wall (takes ownership)
+            void addSplit(sphParcel* p)
+            {
+                splits_.append(p);
+            }
+
+            //- The particles split off in this move (ownership passes to
+            //  the caller, who must add them to the cloud)
+            DynamicList<sphParcel*>& splits()
+            {
+                return splits_;
+            }
+
             void addStalled()
             {
                 ++nStalled_;
@@ -312,6 +344,11 @@ public:
 
         //- Names of the fields written besides positions
         static const wordList fieldNames;
+
+        //- Smallest backward share of a wall impact that splits the
+        //  particle (wallImpact jetSplit): an impact within about 26
+        //  degrees of the wall keeps its volume whole
+        static const scalar minSplitShare;
 
 
     // Constructors
@@ -478,6 +515,15 @@ public:
 
             //- Processor patch: hand over to Cloud::move's transfer
             void hitProcessorPatch(Cloud<sphParcel>& cloud, trackingData& td);
+
+            //- Split at a wall of unit normal nw (out of the domain) as a
+            //  jet splits on a plate: this particle goes on along the wall
+            //  with (1 + cos beta)/2 of its volume, a new one (kept in td)
+            //  back along it with the rest, both at the impact speed, beta
+            //  the angle between the velocity and the wall; false (nothing
+            //  changed) for a particle moving away, a grazing impact (the
+            //  backward share below minSplitShare) or a head-on one
+            bool splitOnWall(const vector& nw, trackingData& td);
 
             //- Wall: reflect the normal velocity with restitution
             void hitWallPatch(Cloud<sphParcel>& cloud, trackingData& td);
