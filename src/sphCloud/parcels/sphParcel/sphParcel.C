@@ -266,11 +266,18 @@ bool Foam::sphParcel::splitOnWall(const vector& nw, trackingData& td)
     back->volume_ = backward*volume_;
     back->U_ = -speed*t;
     back->UEnd_ = td.endVelocity() ? UEndBackward : back->U_;
-    // A tag of its own, from its parent's and the time step
+    // A tag of its own, from its parent's, the time step and where it hit
+    // (a parent may split at two walls in one step): deposit() orders by
+    // the tags, in any decomposition
     back->originId_ = plicReconstruction::randomSeed
     (
-        originId_,
-        mesh().time().timeIndex()
+        position(),
+        1e-3*cbrt(volume_),
+        plicReconstruction::randomSeed
+        (
+            originId_,
+            mesh().time().timeIndex()
+        )
     );
     td.addSplit(back);
 
