@@ -395,6 +395,9 @@ void Foam::sphParcel::transformProperties(const tensor& T)
 {
     particle::transformProperties(T);
     U_ = transform(T, U_);
+
+    // The end-of-step velocity crosses the patch with the parcel
+    UEnd_ = transform(T, UEnd_);
 }
 
 
