@@ -369,7 +369,10 @@ def save_cache(results, solver, n, series, row):
         masks=np.array([series[t][3] for t in times]),
         mass=np.array([[series[t][4][k] for k in MASS_KEYS]
                        for t in times]),
-        coarse=np.array([series[t][4]["coarse"] for t in times]))
+        # Single precision: the fractions' averages to 1e-7, the file a
+        # third of the size
+        coarse=np.array([series[t][4]["coarse"] for t in times],
+                        dtype=np.float32))
     (results / "cache" / f"{solver}_{n}.json").write_text(json.dumps(row))
 
 
