@@ -285,7 +285,6 @@ Foam::sphCloud::sphCloud
     rho0_(0),
     restitution_(0),
     jetSplit_(false),
-    nSplit_(0),
     outflowVolume_(0),
     nOutflow_(0),
     subModelProperties_(),
@@ -467,12 +466,17 @@ Foam::scalar Foam::sphCloud::moveParticles
 
     // The particles split off at walls join the cloud where they were made
     // (they move from the next step on)
-    for (sphParcel* p : td.splits())
+    // (a reduction only where the option is on: the default pays nothing)
+    label nSplit = 0;
+    if (jetSplit_)
     {
-        addParticle(p);
+        for (sphParcel* p : td.splits())
+        {
+            addParticle(p);
+        }
+        nSplit = returnReduce(td.splits().size(), sumOp<label>());
+        td.splits().clear();
     }
-    nSplit_ = returnReduce(td.splits().size(), sumOp<label>());
-    td.splits().clear();
 
     setImpactPressure(wallImpulse, dt);
 
@@ -492,9 +496,9 @@ Foam::scalar Foam::sphCloud::moveParticles
         }
     }
 
-    if (nSplit_)
+    if (nSplit)
     {
-        Info<< "Cloud " << name() << ": " << nSplit_ << " particles split"
+        Info<< "Cloud " << name() << ": " << nSplit << " particles split"
             << " at walls (wallImpact jetSplit)" << endl;
     }
 

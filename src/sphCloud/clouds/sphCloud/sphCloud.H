@@ -158,9 +158,6 @@ class sphCloud
         //  (solution wallImpact jetSplit) instead of reflecting them
         bool jetSplit_;
 
-        //- Particles split off at walls in the last move (all processors)
-        label nSplit_;
-
         //- Cumulative volume left through open patches, all processors
         scalar outflowVolume_;
 
