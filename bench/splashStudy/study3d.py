@@ -21,12 +21,15 @@ interFoamAMR (interFoam with dynamicRefineFvMesh, one level of refinement
 where 0.01 < alpha < 0.99, refined every step, one buffer layer; its cells
 are put on the lattice by their centres and refinement levels).  Every
 run's measures are kept in --results/cache; --reuse takes them from there
-instead of running again (the reference in particular).
+instead of running again (the reference in particular), and --reuse-from
+DIR ... from the caches of other results folders (read only) for the runs
+this one's cache does not hold, so that a variant's folder need not copy
+the reference.
 
     . etc/bashrc && build/venv/bin/python bench/splashStudy/study3d.py \\
         [--end-time 0.03] [--write-interval 0.005] [--hybrid PATH] \\
         [--cloud FILE] [--runs interFoam:32 hybridInterFoam:32 ...] \\
-        [--speed 3] [--sideways 0] [--reuse] \\
+        [--speed 3] [--sideways 0] [--reuse] [--reuse-from DIR ...] \\
         [--results bench/splashStudy/results3d]
 """
 
@@ -411,6 +414,9 @@ def main():
                         help="the ball's speed along x [m/s] (0)")
     parser.add_argument("--reuse", action="store_true",
                         help="take runs measured before from the cache")
+    parser.add_argument("--reuse-from", type=Path, nargs="+", default=[],
+                        help="results folders whose caches hold runs to "
+                        "take (after --results' own with --reuse)")
     parser.add_argument("--results", type=Path, default=HERE / "results3d")
     opts = parser.parse_args()
     SPEED, SIDEWAYS = opts.speed, opts.sideways
@@ -429,6 +435,9 @@ def main():
         builds = {}
         for n, solver in runs:
             cached = load_cache(results, solver, n) if opts.reuse else None
+            for other in opts.reuse_from:
+                if cached is None:
+                    cached = load_cache(other.resolve(), solver, n)
             if cached is None:
                 app = APPLICATION[solver]
                 if app not in builds:
