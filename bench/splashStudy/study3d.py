@@ -22,9 +22,9 @@ where 0.01 < alpha < 0.99, refined every step, one buffer layer; its cells
 are put on the lattice by their centres and refinement levels).  Every
 run's measures are kept in --results/cache; --reuse takes them from there
 instead of running again (the reference in particular), and --reuse-from
-DIR ... from the caches of other results folders (read only) for the runs
-this one's cache does not hold, so that a variant's folder need not copy
-the reference.
+DIR ... takes the grid-only runs (not hybridInterFoam's) from the caches
+of other results folders (read only) where this one's cache does not hold
+them, so that a cloud variant's folder need not copy the reference.
 
     . etc/bashrc && build/venv/bin/python bench/splashStudy/study3d.py \\
         [--end-time 0.03] [--write-interval 0.005] [--hybrid PATH] \\
@@ -415,8 +415,8 @@ def main():
     parser.add_argument("--reuse", action="store_true",
                         help="take runs measured before from the cache")
     parser.add_argument("--reuse-from", type=Path, nargs="+", default=[],
-                        help="results folders whose caches hold runs to "
-                        "take (after --results' own with --reuse)")
+                        help="results folders whose caches give the "
+                        "grid-only runs (after --results' own with --reuse)")
     parser.add_argument("--results", type=Path, default=HERE / "results3d")
     opts = parser.parse_args()
     SPEED, SIDEWAYS = opts.speed, opts.sideways
@@ -435,8 +435,10 @@ def main():
         builds = {}
         for n, solver in runs:
             cached = load_cache(results, solver, n) if opts.reuse else None
+            # Other folders give the grid-only runs: the hybrid's run is
+            # the folder's own (its cloud is what the folders vary)
             for other in opts.reuse_from:
-                if cached is None:
+                if cached is None and solver != "hybridInterFoam":
                     cached = load_cache(other.resolve(), solver, n)
             if cached is None:
                 app = APPLICATION[solver]
