@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Splash study: run time against error of stock interFoam and
-hybridInterFoam on a 2D ball of water thrown into a tank, at several grid
+"""Splash study: run time against error of stock interFoam,
+hybridInterFoam and interIsoFoam (isoAdvector; --solvers chooses among
+them) on a 2D ball of water thrown into a tank, at several grid
 resolutions, against the finest interFoam run as the reference.
 
 The scene (bench/README.md, "splashStudy"): a tank 0.2 m wide and 0.3 m
@@ -27,7 +28,7 @@ reference, and of the fourth, each scaled by the ball's (area or radius).
     . etc/bashrc && build/venv/bin/python bench/splashStudy/run.py \\
         [--resolutions 16 32 64 128] [--reference 128] [--end-time 0.08] \\
         [--write-interval 0.004] [--gamma 0.25] [--results DIR] \\
-        [--summary-only]
+        [--solvers interFoam hybridInterFoam interIsoFoam] [--summary-only]
 """
 
 import argparse
@@ -61,7 +62,13 @@ SPLASH_FROM = (CENTRE[1] + RADIUS - LEVEL - SPLASH_ABOVE) / SPEED
 SOLVERS = {
     "interFoam": Path("/usr/bin/interFoam"),
     "hybridInterFoam": PROJECT / "build" / "bin" / "hybridInterFoam",
+    "interIsoFoam": Path("/usr/bin/interIsoFoam"),
 }
+# interIsoFoam's alpha settings (isoAdvector), as OpenFOAM's tutorials
+# give them
+ISO_ALPHA = {"isoFaceTol": 1e-6, "surfCellTol": 1e-6, "nAlphaBounds": 3,
+             "snapTol": 1e-12, "clip": True, "nAlphaSubCycles": 1,
+             "cAlpha": 1}
 MEASURES = ("above", "top", "reach", "symdiff")
 # Threshold-free measures (ball.mass_measures): smeared liquid counts
 MASS_KEYS = ("splash", "visible", "top_mass1", "reach_mass1",
@@ -231,8 +238,12 @@ def target(summary, base, nref):
     lines = [f"hybrid {base} against interFoam {2 * base}: CPU ratio "
              f"{ratio:.3f} (target <= 0.25: "
              f"{'met' if ratio <= 0.25 else 'missed'})"]
-    for label, other in ((f"interFoam {2 * base}", fine),
-                         (f"no regret, interFoam {base}", same)):
+    pairs = [(f"interFoam {2 * base}", fine),
+             (f"no regret, interFoam {base}", same)]
+    iso = get.get(("interIsoFoam", base))
+    if iso is not None:
+        pairs.append((f"interIsoFoam {base}", iso))
+    for label, other in pairs:
         lines.append(f"against {label}:")
         for k in MEASURES + MASS_MEASURES:
             if k not in hyb:
@@ -240,8 +251,9 @@ def target(summary, base, nref):
             # visible_share: higher is better; the others are errors
             ok = hyb[k] >= other[k] if k == "visible_share" \
                 else hyb[k] <= other[k]
-            lines.append(f"  {k}: hybrid {hyb[k]:.3f}, interFoam "
-                         f"{other[k]:.3f} ({'met' if ok else 'missed'})")
+            lines.append(f"  {k}: hybrid {hyb[k]:.3f}, "
+                         f"{label.split()[-2]} {other[k]:.3f} "
+                         f"({'met' if ok else 'missed'})")
     return "\n".join(lines)
 
 
@@ -256,7 +268,8 @@ def plot(results, summary, nref):
               "symdiff": "symmetric difference / A"}
     fig, axes = plt.subplots(1, 4, figsize=(14, 3.4))
     for ax, k in zip(axes, MEASURES):
-        for solver, marker, colour in zip(SOLVERS, "os", ("C0", "C3")):
+        for solver, marker, colour in zip(SOLVERS, "osd",
+                                          ("C0", "C3", "C2")):
             rows = [r for r in summary if r["solver"] == solver
                     and not (solver == "interFoam" and int(r["nx"]) == nref)]
             ax.plot([float(r["cpu_s"]) for r in rows], [r[k] for r in rows],
@@ -378,8 +391,11 @@ def main():
                 control["endTime"] = opts.end_time
                 control["writeInterval"] = opts.write_interval
                 control["writeFormat"] = "binary"
-                if solver == "interFoam":
+                if solver != "hybridInterFoam":
                     (case / "constant" / "sphCloudProperties").unlink()
+                if solver == "interIsoFoam":
+                    fv = FoamCase(case).fv_solution
+                    fv["solvers"]['"alpha.water.*"'] = ISO_ALPHA
                 exe, lib_path, digest = builds[solver]
                 load_avg = os.getloadavg()[0]
                 wall, cpu = run_measured([exe], case, f"log.{solver}",
@@ -404,7 +420,7 @@ def main():
                     "wall_s": f"{wall:.2f}", "cpu_s": f"{cpu:.2f}",
                     "particles_max": max(counts) if counts else 0,
                     "seeded": seeded, "end_time": opts.end_time,
-                    "gamma": "" if solver == "interFoam" else (
+                    "gamma": "" if solver != "hybridInterFoam" else (
                         opts.gamma if opts.cloud is None
                         else opts.cloud.name),
                     "write_interval": opts.write_interval,

@@ -136,9 +136,7 @@ correctFluxes
 dumpLevel       true;
 """
 
-ISO_ALPHA = {"isoFaceTol": 1e-6, "surfCellTol": 1e-6, "nAlphaBounds": 3,
-             "snapTol": 1e-12, "clip": True, "nAlphaSubCycles": 1,
-             "cAlpha": 1}
+ISO_ALPHA = s2.ISO_ALPHA
 
 APPLICATION = {"interFoam": "interFoam", "interFoamAMR": "interFoam",
                "interIsoFoam": "interIsoFoam",
@@ -483,9 +481,9 @@ def main():
                 r[f"{k}/r"] = np.mean([abs(series[t][4][k] - ref[t][4][k])
                                        for t in times]) / RADIUS
             block = (WIDTH / BASE)**3
-            r["l1_coarse/V"] = np.mean([
+            r["l1_coarse/V"] = float(np.mean([
                 np.abs(series[t][4]["coarse"] - ref[t][4]["coarse"]).sum()
-                * block for t in times]) / VOLUME
+                * block for t in times])) / VOLUME
             after = [t for t in times if t > splash_from]
             total = sum(ref[t][4]["splash"] for t in after)
             r["visible_share"] = sum(series[t][4]["visible"]
