@@ -292,6 +292,27 @@ def test_splash_seeds_thin_crown(splash_runs):
     assert len(positions(case, "0.04")) == steps[-1][1] > 0
 
 
+def test_splash_separation_seeds_the_ejecta_early(splash_runs, tmp_path):
+    """With the separation test the crown's root is taken while it is still
+    attached to full cells, from the contact on, earlier than the thickness
+    test takes it (measured: from 0.0123 s, as the drop's smeared front
+    meets the pool, against 0.0192 s; 91 particles before that); the
+    ledger stays closed."""
+    _, out = splash_runs[0]
+    first_default = min(s[0] for s in cloud_steps(out) if s[2])
+    case = make_splash(tmp_path / "separation", end_time=0.02)
+    default_cloud(case, thin_coeffs(separationCourant=0.1))
+    steps = cloud_steps(run_solver(case))
+    first = min(s[0] for s in steps if s[2])
+    early = sum(s[2] for s in steps if s[0] < first_default)
+    print(f"first seeding {first:.4f} s against {first_default:.4f} s, "
+          f"{early} particles before")
+
+    assert IMPACT - 0.0005 < first < first_default - 0.003
+    assert early >= 20, early
+    assert np.abs(ledger(case)["drift"]).max() < 1e-10
+
+
 def test_splash_ledger_closed(splash_runs):
     case, _ = splash_runs[0]
     book = ledger(case)
@@ -362,6 +383,8 @@ def falling_ball(tmp_path_factory):
     clouds = {
         "thinLiquid": "",
         "thinLiquid layers 2": thin_coeffs(layers=2),
+        "thinLiquid separation": thin_coeffs(separationCourant=0.1,
+                                             separationLayers=3),
         "underResolvedCell gamma 0.05": EQ1,
     }
     runs = {}
@@ -430,6 +453,13 @@ def test_falling_ball_two_layers_seed_nothing(falling_ball):
     assert sum(s[2] for s in cloud_steps(out)) == 0
 
 
+def test_falling_ball_separation_seeds_nothing(falling_ball):
+    """The separation test is Galilean invariant: the ball falls at 3 m/s
+    with its own full cells, so its surface does not leave its bulk."""
+    _, out = falling_ball["thinLiquid separation"]
+    assert sum(s[2] for s in cloud_steps(out)) == 0
+
+
 def test_falling_ball_default_seeds_nothing(falling_ball):
     """The default seeds nothing from a ball the grid resolves.  With one
     layer of full-cell search alone it took 4 particles from the ball's
@@ -462,6 +492,18 @@ BAD = {
     "negative wallLayers": (
         thin_coeffs(wallLayers=-1),
         ["'wallLayers' = -1", "thinLiquidCoeffs"],
+    ),
+    "separationCourant of 1": (
+        thin_coeffs(separationCourant=1),
+        ["'separationCourant' = 1", "thinLiquidCoeffs", "[0, 1)"],
+    ),
+    "negative separationCourant": (
+        thin_coeffs(separationCourant=-0.1),
+        ["'separationCourant' = -0.1", "thinLiquidCoeffs"],
+    ),
+    "separationLayers 0": (
+        thin_coeffs(separationLayers=0),
+        ["'separationLayers' = 0", "thinLiquidCoeffs", "[1, 10]"],
     ),
     "particle spacing above the cell": (
         thin_coeffs(particleSpacing=2),

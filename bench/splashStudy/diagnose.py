@@ -215,6 +215,35 @@ def criteria(alpha, U, dt, dx):
     for lo in (0.05, 0.1, 0.2):
         out[f"no full within 1, outward, off walls, alpha > {lo}"] = \
             out["no full within 1, outward, off walls"] & (alpha > lo)
+    # Galilean-invariant kinematic tests (issue 12's candidates): the
+    # surface liquid's velocity relative to the full liquid behind it
+    # (the mean velocity of the full cells within k cells), as a relative
+    # Courant number against gamma; and the rate of strain per step
+    for k in (2, 3):
+        box = np.ones((2 * k + 1, 2 * k + 1))
+        n_full = ndimage.convolve(full.astype(float), box, mode="constant")
+        u_bulk = np.stack([ndimage.convolve(U[..., c] * full, box,
+                                            mode="constant")
+                           for c in (0, 1)], axis=-1) \
+            / np.maximum(n_full, 1)[..., None]
+        rel = U[..., :2] - u_bulk
+        has_bulk = n_full > 0
+        separating = (rel[..., 0] * nx + rel[..., 1] * ny) > 0
+        for gamma in (0.05, 0.1, 0.25):
+            fast = has_bulk & (np.hypot(rel[..., 0], rel[..., 1]) * dt
+                               > gamma * dx)
+            out[f"relative Co > {gamma} (bulk within {k}), separating, "
+                "off walls"] = surface & fast & separating & ~wall
+            out[f"no full within 1 nor deep within 3, or relative Co > "
+                f"{gamma} (bulk within {k}), outward, off walls"] = \
+                out["no full within 1 nor deep within 3, outward, off walls"] \
+                | (surface & fast & separating & outward & ~wall)
+    dudy, dudx = np.gradient(U[..., 0], dx)
+    dvdy, dvdx = np.gradient(U[..., 1], dx)
+    strain = np.sqrt(2 * (dudx**2 + dvdy**2) + (dudy + dvdx)**2)
+    for gamma in (0.05, 0.1):
+        out[f"strain rate x dt > {gamma}, outward, off walls"] = \
+            surface & (strain * dt > gamma) & outward & ~wall
     nbr_max = ndimage.maximum_filter(alpha, size=3, mode="nearest")
     for f in (0.3, 0.5):
         out[f"no full within 1, outward, off walls, alpha >= {f} max nbr"] \

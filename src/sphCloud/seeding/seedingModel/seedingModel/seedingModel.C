@@ -43,7 +43,8 @@ Foam::seedingModel::seedingModel
         modelType
     ),
     mesh_(mesh),
-    bodies_(nullptr)
+    bodies_(nullptr),
+    cellSpans_()
 {}
 
 
@@ -130,6 +131,38 @@ Foam::scalar Foam::seedingModel::seedCell
     }
 
     return taken;
+}
+
+
+const Foam::vectorField& Foam::seedingModel::cellSpans() const
+{
+    if (!cellSpans_.valid())
+    {
+        // From the faces' points (cheaper than building cellPoints)
+        const pointField& pts = mesh_.points();
+        const faceList& faces = mesh_.faces();
+        const labelUList& own = mesh_.faceOwner();
+        const labelUList& nei = mesh_.faceNeighbour();
+
+        pointField lo(mesh_.nCells(), point::max);
+        pointField hi(mesh_.nCells(), point::min);
+        forAll(faces, facei)
+        {
+            for (const label pointi : faces[facei])
+            {
+                const point& p = pts[pointi];
+                lo[own[facei]] = min(lo[own[facei]], p);
+                hi[own[facei]] = max(hi[own[facei]], p);
+                if (facei < nei.size())
+                {
+                    lo[nei[facei]] = min(lo[nei[facei]], p);
+                    hi[nei[facei]] = max(hi[nei[facei]], p);
+                }
+            }
+        }
+        cellSpans_.reset(new vectorField(hi - lo));
+    }
+    return *cellSpans_;
 }
 
 

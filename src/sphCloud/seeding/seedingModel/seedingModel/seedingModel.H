@@ -84,8 +84,15 @@ protected:
         //- The moving bodies (nullptr: none)
         const sphBodyInteractionModel* bodies_;
 
+        //- Span of each cell's bounding box (made on first use)
+        mutable autoPtr<vectorField> cellSpans_;
+
 
     // Protected Member Functions
+
+        //- Span of each cell's bounding box: the dx_i of eq. 1 of the
+        //  report (made on first use; the mesh does not move)
+        const vectorField& cellSpans() const;
 
         //- The outward interface normal of a candidate cell (Youngs), or
         //  zero if the cell must not seed: no normal, a body covers its

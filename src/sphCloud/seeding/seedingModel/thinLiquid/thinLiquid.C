@@ -48,7 +48,9 @@ Foam::seedingModels::thinLiquid::thinLiquid
     seedFraction_(1),
     maxParticlesPerCell_(1000),
     thickness_(),
-    deep_()
+    deep_(),
+    separationCourant_(0),
+    separation_()
 {
     // A copy of thinLiquidCoeffs, empty if absent: errors still name the
     // file and line
@@ -59,7 +61,7 @@ Foam::seedingModels::thinLiquid::thinLiquid
         "particleSpacing", "alphaFull", "layers", "erosion", "deepLayers",
         "alphaMin", "alphaMax",
         "outwardOnly", "wallCells", "wallLayers", "seedFraction",
-        "maxParticlesPerCell"
+        "maxParticlesPerCell", "separationCourant", "separationLayers"
     });
     checkEntries(dict, valid);
 
@@ -145,6 +147,31 @@ Foam::seedingModels::thinLiquid::thinLiquid
     {
         deep_.reset(new liquidThickness(mesh, alphaFull, deepLayers, 1));
     }
+
+    separationCourant_ =
+        dict.getOrDefault<scalar>("separationCourant", separationCourant_);
+    if (!(separationCourant_ >= 0 && separationCourant_ < 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'separationCourant' = " << separationCourant_
+            << " must lie in [0, 1) (0: no separation test)"
+            << exit(FatalIOError);
+    }
+    const label separationLayers =
+        dict.getOrDefault<label>("separationLayers", 3);
+    if (separationLayers < 1 || separationLayers > 10)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'separationLayers' = " << separationLayers
+            << " must lie in [1, 10]" << exit(FatalIOError);
+    }
+    if (separationCourant_ > 0)
+    {
+        separation_.reset
+        (
+            new liquidSeparation(mesh, alphaFull, separationLayers)
+        );
+    }
 }
 
 
@@ -159,15 +186,11 @@ Foam::scalar Foam::seedingModels::thinLiquid::particleVolume
 }
 
 
-Foam::boolList Foam::seedingModels::thinLiquid::thinCells
+bool Foam::seedingModels::thinLiquid::anySurface
 (
     const scalarField& alpha
 ) const
 {
-    boolList thin(alpha.size(), false);
-
-    // A cheap scan first: without surface cells anywhere no layers are
-    // grown (a calm scene pays for this scan only)
     bool any = false;
     forAll(alpha, celli)
     {
@@ -177,7 +200,20 @@ Foam::boolList Foam::seedingModels::thinLiquid::thinCells
             break;
         }
     }
-    if (!returnReduce(any, orOp<bool>()))
+    return returnReduce(any, orOp<bool>());
+}
+
+
+Foam::boolList Foam::seedingModels::thinLiquid::thinCells
+(
+    const scalarField& alpha
+) const
+{
+    boolList thin(alpha.size(), false);
+
+    // A cheap scan first: without surface cells anywhere no layers are
+    // grown (a calm scene pays for this scan only)
+    if (!anySurface(alpha))
     {
         return thin;
     }
@@ -213,6 +249,56 @@ Foam::boolList Foam::seedingModels::thinLiquid::thinCells
 }
 
 
+Foam::boolList Foam::seedingModels::thinLiquid::separatingCells
+(
+    const scalarField& alpha,
+    const vectorField& U,
+    vectorField& rel
+) const
+{
+    boolList separating(alpha.size(), false);
+    rel.setSize(alpha.size());
+    rel = Zero;
+
+    if (!separation_.valid() || !anySurface(alpha))
+    {
+        return separating;
+    }
+
+    const boolList& wall = thickness_->wallCells(wallLayers_);
+
+    boolList hasBulk;
+    rel = separation_->relativeVelocity(alpha, U, hasBulk);
+
+    const scalar dt = mesh_.time().deltaTValue();
+    const vectorField& dx = cellSpans();
+    const scalar limit = sqr(separationCourant_);
+
+    forAll(alpha, celli)
+    {
+        if
+        (
+            !(alpha[celli] > alphaMin_ && alpha[celli] < alphaMax_)
+         || !hasBulk[celli]
+         || (!wallCells_ && wall[celli])
+        )
+        {
+            continue;
+        }
+
+        // |(u - u_bulk)_i dt/dx_i|^2
+        scalar co2 = 0;
+        for (direction i = 0; i < vector::nComponents; ++i)
+        {
+            co2 += sqr(rel[celli][i]*dt/dx[celli][i]);
+        }
+        separating[celli] = co2 > limit;
+    }
+
+    return separating;
+}
+
+
 Foam::label Foam::seedingModels::thinLiquid::seed
 (
     const volScalarField& alpha,
@@ -227,10 +313,17 @@ Foam::label Foam::seedingModels::thinLiquid::seed
 
     const boolList thin(thinCells(alpha.primitiveField()));
 
+    // Liquid leaving the bulk (the separation test, if on)
+    vectorField rel;
+    const boolList separating
+    (
+        separatingCells(alpha.primitiveField(), U.primitiveField(), rel)
+    );
+
     DynamicList<label> candidates;
     forAll(thin, celli)
     {
-        if (thin[celli])
+        if (thin[celli] || separating[celli])
         {
             candidates.append(celli);
         }
@@ -254,6 +347,12 @@ Foam::label Foam::seedingModels::thinLiquid::seed
         const vector nOut =
             seedNormal(celli, gradAlpha[celli], U[celli], outwardOnly_);
         if (mag(nOut) == 0)
+        {
+            continue;
+        }
+
+        // Taken for its separation only: it must move away from the liquid
+        if (!thin[celli] && (rel[celli] & nOut) <= 0)
         {
             continue;
         }

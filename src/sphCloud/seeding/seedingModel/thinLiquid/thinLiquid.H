@@ -40,6 +40,18 @@ Description
     diagnosis but converted four times as much of the 3D splash and made
     it worse (doc/splash-accuracy.md).
 
+    With separationCourant > 0 a surface cell is taken too where its
+    liquid leaves the bulk: its velocity relative to the full liquid within
+    separationLayers layers of point neighbours (liquidSeparation) moves
+    it by more than separationCourant of its size in a step,
+    |(u - u_bulk)_i dt/dx_i| > separationCourant (a relative Courant
+    number), away from the liquid (u - u_bulk).n > 0 and, with
+    outwardOnly, u.n > 0, off walls as above.  It finds the root of an
+    ejecta sheet while the sheet is still attached to full cells, which the
+    thickness test leaves until the sheet has thinned (and slowed); a
+    body of liquid falling fast moves with its own full cells and is not
+    taken (eq. 1 of the report takes it).
+
     A selected cell converts whole (seedFraction 1 by default): its liquid
     alpha*V is split into n = round(seedFraction*alpha*V/v) particles of
     equal volume seedFraction*alpha*V/n, with v = s^d V the nominal
@@ -69,6 +81,8 @@ Usage
             deepLayers      3;      // nor near deep liquid (0: off)
             wallCells       false;
             wallLayers      1;      // and not their neighbours
+            separationCourant 0;    // > 0: also liquid leaving the bulk
+            separationLayers 3;     // layers the bulk's velocity spans
             seedFraction    1;
             maxParticlesPerCell 1000;
         }
@@ -87,6 +101,8 @@ Usage
         outwardOnly     | only where u.n > 0              | no  | true
         wallCells       | seed in cells with a wall face  | no  | false
         wallLayers      | layers next to those not seeding | no | 1
+        separationCourant | relative Courant number, 0: off | no | 0
+        separationLayers | layers the bulk's velocity spans | no | 3
         seedFraction    | fraction of alpha*V converted   | no  | 1
         maxParticlesPerCell | cap per cell and step       | no  | 1000
     \endtable
@@ -101,6 +117,7 @@ SourceFiles
 
 #include "seedingModel.H"
 #include "liquidThickness.H"
+#include "liquidSeparation.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -148,6 +165,19 @@ class thinLiquid
         //  within deepLayers of full cells whose neighbours are all full
         autoPtr<liquidThickness> deep_;
 
+        //- Relative Courant number above which liquid leaving the bulk
+        //  seeds (0: the test is off)
+        scalar separationCourant_;
+
+        //- The separation test (none if separationCourant is 0)
+        autoPtr<liquidSeparation> separation_;
+
+
+    // Private Member Functions
+
+        //- Is any cell a surface cell, on any processor?
+        bool anySurface(const scalarField& alpha) const;
+
 
 public:
 
@@ -184,6 +214,17 @@ public:
         //- Per cell: does it meet the test (alpha range, no full cell
         //  near, off walls)?  Collective in parallel.
         boolList thinCells(const scalarField& alpha) const;
+
+        //- Per cell: does its liquid leave the bulk (alpha range, relative
+        //  Courant number above separationCourant, off walls)?  rel: the
+        //  velocity relative to the bulk's.  All false if the test is
+        //  off.  Collective in parallel.
+        boolList separatingCells
+        (
+            const scalarField& alpha,
+            const vectorField& U,
+            vectorField& rel
+        ) const;
 
         virtual label seed
         (

@@ -30,41 +30,6 @@ namespace seedingModels
 }
 
 
-// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-const Foam::vectorField&
-Foam::seedingModels::underResolvedCell::cellSpans() const
-{
-    if (!cellSpans_.valid())
-    {
-        // From the faces' points (cheaper than building cellPoints)
-        const pointField& pts = mesh_.points();
-        const faceList& faces = mesh_.faces();
-        const labelUList& own = mesh_.faceOwner();
-        const labelUList& nei = mesh_.faceNeighbour();
-
-        pointField lo(mesh_.nCells(), point::max);
-        pointField hi(mesh_.nCells(), point::min);
-        forAll(faces, facei)
-        {
-            for (const label pointi : faces[facei])
-            {
-                const point& p = pts[pointi];
-                lo[own[facei]] = min(lo[own[facei]], p);
-                hi[own[facei]] = max(hi[own[facei]], p);
-                if (facei < nei.size())
-                {
-                    lo[nei[facei]] = min(lo[nei[facei]], p);
-                    hi[nei[facei]] = max(hi[nei[facei]], p);
-                }
-            }
-        }
-        cellSpans_.reset(new vectorField(hi - lo));
-    }
-    return *cellSpans_;
-}
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::seedingModels::underResolvedCell::underResolvedCell
@@ -82,8 +47,7 @@ Foam::seedingModels::underResolvedCell::underResolvedCell
     alphaMax_(0.99),
     outwardOnly_(false),
     seedFraction_(1),
-    maxParticlesPerCell_(1000),
-    cellSpans_()
+    maxParticlesPerCell_(1000)
 {
     // Required (the base's last argument): a missing underResolvedCellCoeffs
     // is subDict's error, naming the file and the missing dictionary

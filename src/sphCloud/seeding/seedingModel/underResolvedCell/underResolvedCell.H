@@ -130,14 +130,6 @@ class underResolvedCell
         //- Cap on the particles per cell and step
         label maxParticlesPerCell_;
 
-        //- Span of each cell's bounding box (made on first use)
-        mutable autoPtr<vectorField> cellSpans_;
-
-
-    // Private Member Functions
-
-        //- Span of each cell's bounding box: dx_i of eq. 1
-        const vectorField& cellSpans() const;
 
 
 public:
