@@ -293,22 +293,23 @@ def test_splash_seeds_thin_crown(splash_runs):
 
 
 def test_splash_separation_seeds_the_ejecta_early(splash_runs, tmp_path):
-    """With the separation test the crown's root is taken while it is still
-    attached to full cells, from the contact on, earlier than the thickness
-    test takes it (measured: from 0.0123 s, as the drop's smeared front
-    meets the pool, against 0.0192 s; 91 particles before that); the
-    ledger stays closed."""
+    """With the separation test (separationFroude 4) the crown's root is
+    taken while it is still attached to full cells, from the contact on,
+    earlier than the thickness test takes it (measured: from 0.0115 s, as
+    the drop's smeared front comes within three layers of the pool, whose
+    liquid at rest then lowers the bulk's mean velocity, against 0.0192 s;
+    183 particles before that); the ledger stays closed."""
     _, out = splash_runs[0]
     first_default = min(s[0] for s in cloud_steps(out) if s[2])
     case = make_splash(tmp_path / "separation", end_time=0.02)
-    default_cloud(case, thin_coeffs(separationCourant=0.1))
+    default_cloud(case, thin_coeffs(separationFroude=4))
     steps = cloud_steps(run_solver(case))
     first = min(s[0] for s in steps if s[2])
     early = sum(s[2] for s in steps if s[0] < first_default)
     print(f"first seeding {first:.4f} s against {first_default:.4f} s, "
           f"{early} particles before")
 
-    assert IMPACT - 0.0005 < first < first_default - 0.003
+    assert IMPACT - 0.0015 < first < first_default - 0.003
     assert early >= 20, early
     assert np.abs(ledger(case)["drift"]).max() < 1e-10
 
@@ -383,7 +384,7 @@ def falling_ball(tmp_path_factory):
     clouds = {
         "thinLiquid": "",
         "thinLiquid layers 2": thin_coeffs(layers=2),
-        "thinLiquid separation": thin_coeffs(separationCourant=0.1,
+        "thinLiquid separation": thin_coeffs(separationFroude=2,
                                              separationLayers=3),
         "underResolvedCell gamma 0.05": EQ1,
     }
@@ -493,13 +494,17 @@ BAD = {
         thin_coeffs(wallLayers=-1),
         ["'wallLayers' = -1", "thinLiquidCoeffs"],
     ),
-    "separationCourant of 1": (
-        thin_coeffs(separationCourant=1),
-        ["'separationCourant' = 1", "thinLiquidCoeffs", "[0, 1)"],
+    "separationFroude of 1000": (
+        thin_coeffs(separationFroude=1000),
+        ["'separationFroude' = 1000", "thinLiquidCoeffs", "[0, 1000)"],
     ),
-    "negative separationCourant": (
-        thin_coeffs(separationCourant=-0.1),
-        ["'separationCourant' = -0.1", "thinLiquidCoeffs"],
+    "negative separationFroude": (
+        thin_coeffs(separationFroude=-1),
+        ["'separationFroude' = -1", "thinLiquidCoeffs"],
+    ),
+    "separationAlphaMin above alphaMax": (
+        thin_coeffs(separationAlphaMin=0.995),
+        ["'separationAlphaMin' = 0.995", "thinLiquidCoeffs"],
     ),
     "separationLayers 0": (
         thin_coeffs(separationLayers=0),

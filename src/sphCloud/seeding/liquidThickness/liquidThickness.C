@@ -73,6 +73,13 @@ Foam::autoPtr<Foam::boolList> Foam::liquidThickness::wallBand
 
 Foam::vector Foam::liquidThickness::gravityDirection() const
 {
+    const vector g(gravity());
+    return g/max(mag(g), VSMALL);
+}
+
+
+Foam::vector Foam::liquidThickness::gravity() const
+{
     vector g(Zero);
     if (mesh_.foundObject<uniformDimensionedVectorField>("g"))
     {
@@ -93,7 +100,7 @@ Foam::vector Foam::liquidThickness::gravityDirection() const
             )
         ).value();
     }
-    return g/max(mag(g), VSMALL);
+    return g;
 }
 
 

@@ -49,7 +49,8 @@ Foam::seedingModels::thinLiquid::thinLiquid
     maxParticlesPerCell_(1000),
     thickness_(),
     deep_(),
-    separationCourant_(0),
+    separationFroude_(0),
+    separationAlphaMin_(0.5),
     separation_()
 {
     // A copy of thinLiquidCoeffs, empty if absent: errors still name the
@@ -61,7 +62,8 @@ Foam::seedingModels::thinLiquid::thinLiquid
         "particleSpacing", "alphaFull", "layers", "erosion", "deepLayers",
         "alphaMin", "alphaMax",
         "outwardOnly", "wallCells", "wallLayers", "seedFraction",
-        "maxParticlesPerCell", "separationCourant", "separationLayers"
+        "maxParticlesPerCell", "separationFroude", "separationLayers",
+        "separationAlphaMin"
     });
     checkEntries(dict, valid);
 
@@ -148,13 +150,13 @@ Foam::seedingModels::thinLiquid::thinLiquid
         deep_.reset(new liquidThickness(mesh, alphaFull, deepLayers, 1));
     }
 
-    separationCourant_ =
-        dict.getOrDefault<scalar>("separationCourant", separationCourant_);
-    if (!(separationCourant_ >= 0 && separationCourant_ < 1))
+    separationFroude_ =
+        dict.getOrDefault<scalar>("separationFroude", separationFroude_);
+    if (!(separationFroude_ >= 0 && separationFroude_ < 1000))
     {
         FatalIOErrorInFunction(dict)
-            << "Entry 'separationCourant' = " << separationCourant_
-            << " must lie in [0, 1) (0: no separation test)"
+            << "Entry 'separationFroude' = " << separationFroude_
+            << " must lie in [0, 1000) (0: no separation test)"
             << exit(FatalIOError);
     }
     const label separationLayers =
@@ -165,7 +167,15 @@ Foam::seedingModels::thinLiquid::thinLiquid
             << "Entry 'separationLayers' = " << separationLayers
             << " must lie in [1, 10]" << exit(FatalIOError);
     }
-    if (separationCourant_ > 0)
+    separationAlphaMin_ =
+        dict.getOrDefault<scalar>("separationAlphaMin", separationAlphaMin_);
+    if (!(separationAlphaMin_ >= alphaMin_ && separationAlphaMin_ < alphaMax_))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'separationAlphaMin' = " << separationAlphaMin_
+            << " must lie in [alphaMin, alphaMax)" << exit(FatalIOError);
+    }
+    if (separationFroude_ > 0)
     {
         separation_.reset
         (
@@ -270,15 +280,22 @@ Foam::boolList Foam::seedingModels::thinLiquid::separatingCells
     boolList hasBulk;
     rel = separation_->relativeVelocity(alpha, U, hasBulk);
 
-    const scalar dt = mesh_.time().deltaTValue();
+    // The speed of a gravity wave of size dx is sqrt(|g| dx)
+    const scalar g = mag(thickness_->gravity());
+    if (!(g > 0))
+    {
+        FatalIOErrorInFunction(coeffDict())
+            << "Entry 'separationFroude' needs gravity (constant/g is "
+            << "zero or missing)" << exit(FatalIOError);
+    }
     const vectorField& dx = cellSpans();
-    const scalar limit = sqr(separationCourant_);
+    const scalar limit = sqr(separationFroude_)*g;
 
     forAll(alpha, celli)
     {
         if
         (
-            !(alpha[celli] > alphaMin_ && alpha[celli] < alphaMax_)
+            !(alpha[celli] > separationAlphaMin_ && alpha[celli] < alphaMax_)
          || !hasBulk[celli]
          || (!wallCells_ && wall[celli])
         )
@@ -286,13 +303,13 @@ Foam::boolList Foam::seedingModels::thinLiquid::separatingCells
             continue;
         }
 
-        // |(u - u_bulk)_i dt/dx_i|^2
-        scalar co2 = 0;
+        // sum_i (u - u_bulk)_i^2/dx_i against Fr^2 |g|
+        scalar fr2g = 0;
         for (direction i = 0; i < vector::nComponents; ++i)
         {
-            co2 += sqr(rel[celli][i]*dt/dx[celli][i]);
+            fr2g += sqr(rel[celli][i])/dx[celli][i];
         }
-        separating[celli] = co2 > limit;
+        separating[celli] = fr2g > limit;
     }
 
     return separating;

@@ -40,17 +40,23 @@ Description
     diagnosis but converted four times as much of the 3D splash and made
     it worse (doc/splash-accuracy.md).
 
-    With separationCourant > 0 a surface cell is taken too where its
-    liquid leaves the bulk: its velocity relative to the full liquid within
-    separationLayers layers of point neighbours (liquidSeparation) moves
-    it by more than separationCourant of its size in a step,
-    |(u - u_bulk)_i dt/dx_i| > separationCourant (a relative Courant
-    number), away from the liquid (u - u_bulk).n > 0 and, with
-    outwardOnly, u.n > 0, off walls as above.  It finds the root of an
-    ejecta sheet while the sheet is still attached to full cells, which the
-    thickness test leaves until the sheet has thinned (and slowed); a
-    body of liquid falling fast moves with its own full cells and is not
-    taken (eq. 1 of the report takes it).
+    With separationFroude > 0 a surface cell is taken too where its
+    liquid leaves the bulk faster than the grid can follow: its velocity
+    relative to the full liquid within separationLayers layers of point
+    neighbours (liquidSeparation) is above separationFroude times the speed
+    of a gravity wave of the cell's size,
+    sum_i (u - u_bulk)_i^2/dx_i > separationFroude^2 |g| (a grid Froude
+    number), away from the liquid ((u - u_bulk).n > 0) and, with
+    outwardOnly, u.n > 0, off walls as above, in cells mostly liquid
+    (alpha > separationAlphaMin, 0.5: the velocity of a cell of little
+    liquid is its air's).  It finds the root of an ejecta sheet while the
+    sheet is still attached to full cells, which the thickness test leaves
+    until the sheet has thinned (and slowed); a body of liquid falling fast
+    moves with its own full cells and is not taken (eq. 1 of the report
+    takes it); a sloshing surface moves relative to its bulk at a fraction
+    of the wave speed.  A relative Courant number (the step's
+    displacement) was tried first: with the large steps of a slow flow it
+    took a sloshing tank's surface (15 particles at 0.1 of a cell).
 
     A selected cell converts whole (seedFraction 1 by default): its liquid
     alpha*V is split into n = round(seedFraction*alpha*V/v) particles of
@@ -81,8 +87,9 @@ Usage
             deepLayers      3;      // nor near deep liquid (0: off)
             wallCells       false;
             wallLayers      1;      // and not their neighbours
-            separationCourant 0;    // > 0: also liquid leaving the bulk
+            separationFroude 0;     // > 0: also liquid leaving the bulk
             separationLayers 3;     // layers the bulk's velocity spans
+            separationAlphaMin 0.5; // and cells at least this full
             seedFraction    1;
             maxParticlesPerCell 1000;
         }
@@ -101,8 +108,9 @@ Usage
         outwardOnly     | only where u.n > 0              | no  | true
         wallCells       | seed in cells with a wall face  | no  | false
         wallLayers      | layers next to those not seeding | no | 1
-        separationCourant | relative Courant number, 0: off | no | 0
+        separationFroude | grid Froude number of separation, 0: off | no | 0
         separationLayers | layers the bulk's velocity spans | no | 3
+        separationAlphaMin | lower alpha of a separating cell | no | 0.5
         seedFraction    | fraction of alpha*V converted   | no  | 1
         maxParticlesPerCell | cap per cell and step       | no  | 1000
     \endtable
@@ -165,11 +173,14 @@ class thinLiquid
         //  within deepLayers of full cells whose neighbours are all full
         autoPtr<liquidThickness> deep_;
 
-        //- Relative Courant number above which liquid leaving the bulk
-        //  seeds (0: the test is off)
-        scalar separationCourant_;
+        //- Grid Froude number above which liquid leaving the bulk seeds
+        //  (0: the test is off)
+        scalar separationFroude_;
 
-        //- The separation test (none if separationCourant is 0)
+        //- Lower alpha of a cell the separation test takes
+        scalar separationAlphaMin_;
+
+        //- The separation test (none if separationFroude is 0)
         autoPtr<liquidSeparation> separation_;
 
 
@@ -215,8 +226,9 @@ public:
         //  near, off walls)?  Collective in parallel.
         boolList thinCells(const scalarField& alpha) const;
 
-        //- Per cell: does its liquid leave the bulk (alpha range, relative
-        //  Courant number above separationCourant, off walls)?  rel: the
+        //- Per cell: does its liquid leave the bulk (separationAlphaMin <
+        //  alpha < alphaMax, grid Froude number above separationFroude,
+        //  off walls)?  rel: the
         //  velocity relative to the bulk's.  All false if the test is
         //  off.  Collective in parallel.
         boolList separatingCells
