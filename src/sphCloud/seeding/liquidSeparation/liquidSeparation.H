@@ -27,10 +27,11 @@ Description
     velocity of its own full cells and is not separating; the root of an
     ejecta sheet that shoots out of a crown while the pool behind it is at
     rest is.  bench/splashStudy/diagnose.py measured it on the 2D ball
-    (doc/splash-accuracy.md): cells whose relative velocity moves them
-    more than a tenth of their size in a step, three layers from the
-    bulk, hold the sheet that a twice finer grid has in the first 0.016 s
-    after impact, where the thickness test of thinLiquid finds none.
+    (doc/splash-accuracy.md, "Liquid leaving the bulk"): cells whose
+    velocity relative to the bulk within three layers is large hold the
+    sheet that a twice finer grid has in the first 0.016 s after impact,
+    where the thickness test of thinLiquid finds none.  Used by
+    thinLiquid's separation test (off by default).
 
 SourceFiles
     liquidSeparation.C
