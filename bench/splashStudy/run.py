@@ -50,7 +50,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
 from hybridcases.ball import (  # noqa: E402,F401
     AREA, BASE_CASE, CENTRE, DEPTH, H_OVER_SPACING, HEIGHT, LATTICE, LEVEL,
     MASS_SHARES, POOL, RADIUS, SPACING, SPEED, SPLASH_ABOVE,
-    WIDTH, fractions, lattice,
+    WIDTH, beyond, fractions, lattice,
     make_case, measures, post_process, read_particles, scale_cloud,
     set_field,
 )

@@ -294,14 +294,6 @@ def mass_measures(F):
     band = yc > LEVEL + 0.5 * RADIUS
     splash = F[:, band, :]
 
-    def beyond(values, weights, limit):
-        order = np.argsort(-values.ravel(), kind="stable")
-        cum = np.cumsum(weights.ravel()[order])
-        if not len(order) or cum[-1] <= limit:
-            return 0.0
-        k = int(np.searchsorted(cum, limit))
-        return float(values.ravel()[order][min(k, len(order) - 1)])
-
     rows = F.sum(axis=(0, 2))
     radius = np.hypot(xc[None, :] - CENTRE[0], xc[:, None] - CENTRE[2])
     cols = splash.sum(axis=1)
@@ -313,8 +305,8 @@ def mass_measures(F):
     for share in s2.MASS_SHARES:
         limit = share * VOLUME / d**3
         tag = f"{round(100 * share)}"
-        out[f"top_mass{tag}"] = beyond(yc + 0.5 * d, rows, limit)
-        out[f"reach_mass{tag}"] = beyond(radius, cols, limit)
+        out[f"top_mass{tag}"] = s2.beyond(yc + 0.5 * d, rows, limit)
+        out[f"reach_mass{tag}"] = s2.beyond(radius, cols, limit)
     return out
 
 

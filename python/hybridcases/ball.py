@@ -176,6 +176,19 @@ MASS_SHARES = (0.01, 0.05)                  # of AREA: mass-based limits
 COARSE = 32                                 # blocks across: L1 distance
 
 
+def beyond(values, weights, limit):
+    """The value beyond which (from the largest value down) the weights
+    sum to limit; 0 if they sum to no more.  Arrays of any shape, the
+    same for both."""
+    values, weights = np.ravel(values), np.ravel(weights)
+    if weights.sum() <= limit:
+        return 0.0
+    order = np.argsort(-values, kind="stable")
+    cum = np.cumsum(weights[order])
+    k = int(np.searchsorted(cum, limit))
+    return float(values[order][min(k, len(order) - 1)])
+
+
 def mass_measures(F):
     """Threshold-free measures of a reference-lattice fraction field F,
     which count smeared liquid (F < 0.5) as liquid: the splash (liquid
@@ -191,15 +204,6 @@ def mass_measures(F):
     xc = (np.arange(nref) + 0.5) * d
     band = yc > LEVEL + SPLASH_ABOVE
     splash = F[band]
-
-    def beyond(values, weights, limit):
-        """The value beyond which (from the top) weights sum to limit."""
-        if weights.sum() <= limit:
-            return 0.0
-        order = np.argsort(-values, kind="stable")
-        cum = np.cumsum(weights[order])
-        k = int(np.searchsorted(cum, limit))
-        return float(values[order][min(k, len(order) - 1)])
 
     rows = F.sum(axis=1)
     cols = splash.sum(axis=0)
