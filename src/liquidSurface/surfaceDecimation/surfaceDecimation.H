@@ -292,6 +292,31 @@ private:
         bool edgeFaces(const label a, const label b, label& f0, label& f1)
             const;
 
+        //- The pair of triangles a flip of edge (a, b) turns: f0 holds
+        //  a -> b, f1 b -> a, c and d their far corners; false if the edge
+        //  cannot flip (an end with fewer than four triangles, not two
+        //  consistent triangles, or c and d already joined)
+        bool flipPair
+        (
+            const label a,
+            const label b,
+            label& f0,
+            label& f1,
+            label& c,
+            label& d
+        ) const;
+
+        //- Turn the pair of flipPair into (a, d, c) and (d, b, c)
+        void turnPair
+        (
+            const label a,
+            const label b,
+            const label f0,
+            const label f1,
+            const label c,
+            const label d
+        );
+
         //- Drop the dead triangles from point i's list
         void prune(const label i);
 

@@ -16,14 +16,17 @@ License
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-bool Foam::surfaceDecimation::flip
+bool Foam::surfaceDecimation::flipPair
 (
     const label a,
     const label b,
-    const scalar relax
-)
+    label& f0,
+    label& f1,
+    label& c,
+    label& d
+) const
 {
-    label f0 = -1, f1 = -1;
+    f0 = f1 = -1;
     if
     (
         pointFaces_[a].size() < 4
@@ -45,8 +48,8 @@ bool Foam::surfaceDecimation::flip
     {
         return false;
     }
-    const label c = t0[0] + t0[1] + t0[2] - a - b;
-    const label d = t1[0] + t1[1] + t1[2] - a - b;
+    c = t0[0] + t0[1] + t0[2] - a - b;
+    d = t1[0] + t1[1] + t1[2] - a - b;
     if (c == d)
     {
         return false;
@@ -57,6 +60,41 @@ bool Foam::surfaceDecimation::flip
         {
             return false;
         }
+    }
+    return true;
+}
+
+
+void Foam::surfaceDecimation::turnPair
+(
+    const label a,
+    const label b,
+    const label f0,
+    const label f1,
+    const label c,
+    const label d
+)
+{
+    faces_[f0] = triFace(a, d, c);
+    faces_[f1] = triFace(d, b, c);
+    pointFaces_[a].remove(pointFaces_[a].find(f1));
+    pointFaces_[b].remove(pointFaces_[b].find(f0));
+    pointFaces_[c].append(f1);
+    pointFaces_[d].append(f0);
+}
+
+
+bool Foam::surfaceDecimation::flip
+(
+    const label a,
+    const label b,
+    const scalar relax
+)
+{
+    label f0, f1, c, d;
+    if (!flipPair(a, b, f0, f1, c, d))
+    {
+        return false;
     }
 
     const point& pa = points_[a];
@@ -93,12 +131,7 @@ bool Foam::surfaceDecimation::flip
         return false;
     }
 
-    faces_[f0] = triFace(a, d, c);
-    faces_[f1] = triFace(d, b, c);
-    pointFaces_[a].remove(pointFaces_[a].find(f1));
-    pointFaces_[b].remove(pointFaces_[b].find(f0));
-    pointFaces_[c].append(f1);
-    pointFaces_[d].append(f0);
+    turnPair(a, b, f0, f1, c, d);
     ++nFlips_;
     return true;
 }

@@ -164,41 +164,14 @@ bool Foam::surfaceDecimation::flipCap
     const label b
 )
 {
-    label f0 = -1, f1 = -1;
-    if
-    (
-        pointFaces_[a].size() < 4
-     || pointFaces_[b].size() < 4
-     || !edgeFaces(a, b, f0, f1)
-    )
+    label f0, f1, c, d;
+    if (!flipPair(a, b, f0, f1, c, d))
     {
         return false;
     }
-
-    // f0 holds a -> b, f1 holds b -> a
-    if (faces_[f0][(where(faces_[f0], a) + 1) % 3] != b)
-    {
-        std::swap(f0, f1);
-    }
+    // The pair as it is, to undo the flip
     const triFace t0 = faces_[f0];
     const triFace t1 = faces_[f1];
-    if (t1[(where(t1, b) + 1) % 3] != a)
-    {
-        return false;
-    }
-    const label c = t0[0] + t0[1] + t0[2] - a - b;
-    const label d = t1[0] + t1[1] + t1[2] - a - b;
-    if (c == d)
-    {
-        return false;
-    }
-    for (const label facei : pointFaces_[c])
-    {
-        if (where(faces_[facei], d) >= 0)
-        {
-            return false;
-        }
-    }
 
     // The lines of the two diagonals within the bound (the flip moves the
     // surface that far), the new triangles facing the old pair's side
@@ -240,12 +213,7 @@ bool Foam::surfaceDecimation::flipCap
     const DynamicList<label> listB(pointFaces_[b]);
     const DynamicList<label> listC(pointFaces_[c]);
     const DynamicList<label> listD(pointFaces_[d]);
-    faces_[f0] = triFace(a, d, c);
-    faces_[f1] = triFace(d, b, c);
-    pointFaces_[a].remove(pointFaces_[a].find(f1));
-    pointFaces_[b].remove(pointFaces_[b].find(f0));
-    pointFaces_[c].append(f1);
-    pointFaces_[d].append(f0);
+    turnPair(a, b, f0, f1, c, d);
 
     // Flat to round-off: the flip alone if the pair gets better
     if (mag(volume6) <= flatness_*length*cross)
