@@ -549,15 +549,21 @@ def test_hostfile_localhost(tmp_path):
 
 
 @pytest.mark.slow
-def test_default_cloud_decomposed(tmp_path):
+@pytest.mark.parametrize("extra", [
+    "", "subModels { thinLiquidCoeffs { separationFroude 4; } }\n"],
+    ids=["default", "separation test"])
+def test_default_cloud_decomposed(tmp_path, extra):
     """The default cloud (etc/caseDicts/sphCloudProperties: thinLiquid's
     "full cell near" grown through the mesh points, synchronised across
-    processors; resolvedLiquid's the same) on 2 processors split at the
-    drop's axis: the serial run's counts at every step, the same ledger."""
+    processors; resolvedLiquid's the same), and with thinLiquid's
+    separation test (the bulk's mean velocity grown through the points and
+    summed across processors, liquidSeparation), on 2 processors split at
+    the drop's axis: the serial run's counts at every step, the same
+    ledger."""
     default = ("FoamFile { version 2.0; format ascii; class dictionary; "
                "object sphCloudProperties; }\n"
                '#include "$HYBRID_PROJECT_DIR/etc/caseDicts/'
-               'sphCloudProperties"\n')
+               'sphCloudProperties"\n') + extra
     cases = {}
     for name in ("serial", "np2"):
         case = prepare(tmp_path / name / "dropSplash2D", end_time=0.03)
