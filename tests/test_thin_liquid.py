@@ -506,6 +506,10 @@ BAD = {
         thin_coeffs(separationAlphaMin=0.995),
         ["'separationAlphaMin' = 0.995", "thinLiquidCoeffs"],
     ),
+    "separationCourant of 1": (
+        thin_coeffs(separationFroude=2, separationCourant=1),
+        ["'separationCourant' = 1", "thinLiquidCoeffs", "[0, 1)"],
+    ),
     "separationLayers 0": (
         thin_coeffs(separationLayers=0),
         ["'separationLayers' = 0", "thinLiquidCoeffs", "[1, 10]"],

@@ -50,6 +50,7 @@ Foam::seedingModels::thinLiquid::thinLiquid
     thickness_(),
     deep_(),
     separationFroude_(0),
+    separationCourant_(0),
     separationAlphaMin_(0.5),
     separation_()
 {
@@ -63,7 +64,7 @@ Foam::seedingModels::thinLiquid::thinLiquid
         "alphaMin", "alphaMax",
         "outwardOnly", "wallCells", "wallLayers", "seedFraction",
         "maxParticlesPerCell", "separationFroude", "separationLayers",
-        "separationAlphaMin"
+        "separationAlphaMin", "separationCourant"
     });
     checkEntries(dict, valid);
 
@@ -157,6 +158,15 @@ Foam::seedingModels::thinLiquid::thinLiquid
         FatalIOErrorInFunction(dict)
             << "Entry 'separationFroude' = " << separationFroude_
             << " must lie in [0, 1000) (0: no separation test)"
+            << exit(FatalIOError);
+    }
+    separationCourant_ =
+        dict.getOrDefault<scalar>("separationCourant", separationCourant_);
+    if (!(separationCourant_ >= 0 && separationCourant_ < 1))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'separationCourant' = " << separationCourant_
+            << " must lie in [0, 1) (0: no Courant condition)"
             << exit(FatalIOError);
     }
     const label separationLayers =
@@ -290,6 +300,8 @@ Foam::boolList Foam::seedingModels::thinLiquid::separatingCells
     }
     const vectorField& dx = cellSpans();
     const scalar limit = sqr(separationFroude_)*g;
+    const scalar dt = mesh_.time().deltaTValue();
+    const scalar coLimit = sqr(separationCourant_);
 
     forAll(alpha, celli)
     {
@@ -304,12 +316,16 @@ Foam::boolList Foam::seedingModels::thinLiquid::separatingCells
         }
 
         // sum_i (u - u_bulk)_i^2/dx_i against Fr^2 |g|
+        // and, with separationCourant, sum_i ((u - u_bulk)_i dt/dx_i)^2
+        // against Co^2
         scalar fr2g = 0;
+        scalar co2 = 0;
         for (direction i = 0; i < vector::nComponents; ++i)
         {
             fr2g += sqr(rel[celli][i])/dx[celli][i];
+            co2 += sqr(rel[celli][i]*dt/dx[celli][i]);
         }
-        separating[celli] = fr2g > limit;
+        separating[celli] = fr2g > limit && co2 > coLimit;
     }
 
     return separating;

@@ -54,9 +54,13 @@ Description
     until the sheet has thinned (and slowed); a body of liquid falling fast
     moves with its own full cells and is not taken (eq. 1 of the report
     takes it); a sloshing surface moves relative to its bulk at a fraction
-    of the wave speed.  A relative Courant number (the step's
-    displacement) was tried first: with the large steps of a slow flow it
-    took a sloshing tank's surface (15 particles at 0.1 of a cell).
+    of the wave speed.  With separationCourant > 0 the relative velocity
+    must also move the cell's liquid by more than that fraction of the
+    cell in a step, sum_i ((u - u_bulk)_i dt/dx_i)^2 > separationCourant^2
+    (the Courant condition alone, tried first, took a sloshing tank's
+    smeared surface; with Froude 2, Courant 0.1 and separationAlphaMin
+    0.01 the tank seeds nothing and the 2D ball keeps the Courant test's
+    figures).  Measured, not the default: doc/splash-accuracy.md.
 
     A selected cell converts whole (seedFraction 1 by default): its liquid
     alpha*V is split into n = round(seedFraction*alpha*V/v) particles of
@@ -90,6 +94,7 @@ Usage
             separationFroude 0;     // > 0: also liquid leaving the bulk
             separationLayers 3;     // layers the bulk's velocity spans
             separationAlphaMin 0.5; // and cells at least this full
+            separationCourant 0;    // > 0: and this relative Courant no.
             seedFraction    1;
             maxParticlesPerCell 1000;
         }
@@ -111,6 +116,7 @@ Usage
         separationFroude | grid Froude number of separation, 0: off | no | 0
         separationLayers | layers the bulk's velocity spans | no | 3
         separationAlphaMin | lower alpha of a separating cell | no | 0.5
+        separationCourant | relative Courant number too, 0: off | no | 0
         seedFraction    | fraction of alpha*V converted   | no  | 1
         maxParticlesPerCell | cap per cell and step       | no  | 1000
     \endtable
@@ -179,6 +185,10 @@ class thinLiquid
 
         //- Lower alpha of a cell the separation test takes
         scalar separationAlphaMin_;
+
+        //- With the Froude test, also a relative Courant number above
+        //  this (0: no such condition)
+        scalar separationCourant_;
 
         //- The separation test (none if separationFroude is 0)
         autoPtr<liquidSeparation> separation_;
