@@ -465,8 +465,8 @@ Foam::scalar Foam::sphCloud::moveParticles
     Cloud<sphParcel>::move(*this, td, dt);
 
     // The particles split off at walls join the cloud where they were made
-    // (they move from the next step on)
-    // (a reduction only where the option is on: the default pays nothing)
+    // and move from the next step on (counted, a reduction, only with
+    // jetSplit: the default pays nothing)
     label nSplit = 0;
     if (jetSplit_)
     {

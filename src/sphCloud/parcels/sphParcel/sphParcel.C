@@ -237,13 +237,15 @@ bool Foam::sphParcel::splitOnWall(const vector& nw, trackingData& td)
     const vector t(Ut/mag(Ut));
 
     // The end-of-step velocity turns along its own tangent, with the same
-    // shares (the volume is split once)
+    // shares (the volume is split once).  The wall takes the normal
+    // momentum of the velocity the particle keeps (UEnd in an SPH step)
     vector UEndForward(UEnd_);
     vector UEndBackward(UEnd_);
+    scalar UKeptn = Un;
     if (td.endVelocity())
     {
-        const scalar UEndn = UEnd_ & nw;
-        const vector UEndt(UEnd_ - max(UEndn, scalar(0))*nw);
+        UKeptn = UEnd_ & nw;
+        const vector UEndt(UEnd_ - max(UKeptn, scalar(0))*nw);
         const scalar UEndSpeed = mag(UEnd_);
         const vector tEnd
         (
@@ -251,15 +253,14 @@ bool Foam::sphParcel::splitOnWall(const vector& nw, trackingData& td)
         );
         UEndForward = UEndSpeed*tEnd;
         UEndBackward = -UEndSpeed*tEnd;
+    }
+    if (UKeptn > 0)
+    {
         td.addWallImpulse
         (
             face() - mesh().nInternalFaces(),
-            rho_*volume_*max(UEndn, scalar(0))
+            rho_*volume_*UKeptn
         );
-    }
-    else
-    {
-        td.addWallImpulse(face() - mesh().nInternalFaces(), rho_*volume_*Un);
     }
 
     sphParcel* back = new sphParcel(*this);

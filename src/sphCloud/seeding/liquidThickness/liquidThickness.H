@@ -127,12 +127,12 @@ public:
         //  construction?  Collective in parallel.
         boolList resolved(const scalarField& alpha) const;
 
-        //- Per cell: is it within wallLayers point-neighbour layers of a
-        //  cell with a face on a wall patch (0: has such a face)?
-        //  Collective in parallel on first use.
         //- Gravity: the registered g, or constant/g [m/s^2]
         vector gravity() const;
 
+        //- Per cell: is it within wallLayers point-neighbour layers of a
+        //  cell with a face on a wall patch (0: has such a face)?
+        //  Collective in parallel on first use.
         const boolList& wallCells(const label wallLayers = 0) const;
 
         //- Per cell: is it within layers point-neighbour layers of a cell

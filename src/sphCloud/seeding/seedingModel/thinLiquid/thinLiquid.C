@@ -280,7 +280,7 @@ Foam::boolList Foam::seedingModels::thinLiquid::separatingCells
     rel.setSize(alpha.size());
     rel = Zero;
 
-    if (!separation_.valid() || !anySurface(alpha))
+    if (!anySurface(alpha))
     {
         return separating;
     }
@@ -346,17 +346,20 @@ Foam::label Foam::seedingModels::thinLiquid::seed
 
     const boolList thin(thinCells(alpha.primitiveField()));
 
-    // Liquid leaving the bulk (the separation test, if on)
+    // Liquid leaving the bulk (the separation test, if on: the default
+    // makes no per-cell lists for it)
     vectorField rel;
-    const boolList separating
-    (
-        separatingCells(alpha.primitiveField(), U.primitiveField(), rel)
-    );
+    boolList separating;
+    if (separation_.valid())
+    {
+        separating =
+            separatingCells(alpha.primitiveField(), U.primitiveField(), rel);
+    }
 
     DynamicList<label> candidates;
     forAll(thin, celli)
     {
-        if (thin[celli] || separating[celli])
+        if (thin[celli] || (separating.size() && separating[celli]))
         {
             candidates.append(celli);
         }

@@ -237,10 +237,10 @@ public:
         boolList thinCells(const scalarField& alpha) const;
 
         //- Per cell: does its liquid leave the bulk (separationAlphaMin <
-        //  alpha < alphaMax, grid Froude number above separationFroude,
-        //  off walls)?  rel: the
-        //  velocity relative to the bulk's.  All false if the test is
-        //  off.  Collective in parallel.
+        //  alpha < alphaMax, grid Froude number above separationFroude
+        //  and relative Courant number above separationCourant, off
+        //  walls)?  rel: the velocity relative to the bulk's.  Only with
+        //  the test on (separationFroude > 0).  Collective in parallel.
         boolList separatingCells
         (
             const scalarField& alpha,
